@@ -1,0 +1,18 @@
+#pragma once
+// Each subcommand of the `hmadem` command line lives in one file of app/ and registers itself
+// here. A subcommand's callback returns the process exit code: 0 ok, 2 bad input, 1 failure.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hmadem::app {
+
+// Set by a subcommand's callback; main() returns it.
+using ExitCode = int;
+using CommandRunner = std::function<ExitCode()>;
+
+// Registration functions, one per subcommand file. Each adds its subcommand to `root` and sets
+// `runner` when that subcommand is chosen.
+// (one line per subcommand file, e.g. void addMixCommand(CLI::App&, CommandRunner&);)
+
+}  // namespace hmadem::app

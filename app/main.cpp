@@ -1,0 +1,34 @@
+// hmadem: discrete element compaction of hot-mix asphalt. Dispatches to one subcommand per file.
+
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "commands.hpp"
+#include "hmadem/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App root{
+      "hmadem: discrete element compaction of hot-mix asphalt (Superpave gyratory, vibratory and "
+      "linear kneading compactors), mix volumetrics, mastic rheology and air-void analysis."};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", "hmadem 0.1.0");
+  hmadem::app::CommandRunner runner;
+  // One line per subcommand file (see commands.hpp).
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = root.exit(e);
+    return code == 0 ? 0 : 2;  // a command-line mistake is bad input
+  }
+  try {
+    return runner ? runner() : 0;
+  } catch (const hmadem::InputError& e) {
+    fmt::print(stderr, "hmadem: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "hmadem: internal failure: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,29 @@
+# One static library per group of modules (DESIGN.md layout). Sources are globbed so that a new
+# file in a module directory joins its library without editing this file.
+function(hmadem_library name)
+  cmake_parse_arguments(L "" "" "DIRS;DEPENDS" ${ARGN})
+  set(srcs)
+  foreach(dir IN LISTS L_DIRS)
+    file(GLOB dir_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/${dir}/*.cpp)
+    list(APPEND srcs ${dir_srcs})
+  endforeach()
+  if(srcs)
+    add_library(hmadem_${name} STATIC ${srcs})
+    target_link_libraries(hmadem_${name} PUBLIC hmadem_options ${L_DEPENDS})
+  else()
+    add_library(hmadem_${name} INTERFACE)
+    target_link_libraries(hmadem_${name} INTERFACE hmadem_options ${L_DEPENDS})
+  endif()
+endfunction()
+
+# Pure libraries (no engine): they only share core/ headers such as error.hpp.
+hmadem_library(rheology DIRS rheology DEPENDS Ceres::ceres)
+hmadem_library(mix DIRS mix)
+hmadem_library(analysis DIRS analysis DEPENDS Boost::headers)
+# The DEM engine: scene, walls, broad phase, contact laws, integration, wall drivers.
+hmadem_library(engine DIRS core geometry neighbor contact motion control DEPENDS hmadem_rheology)
+# Files: scenario reader, CSV/JSON/VTK writers, checkpoints, progress.
+hmadem_library(io DIRS io DEPENDS hmadem_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+# Protocols and studies tie everything together.
+hmadem_library(protocol DIRS protocol study
+               DEPENDS hmadem_engine hmadem_io hmadem_mix hmadem_analysis hmadem_rheology)
