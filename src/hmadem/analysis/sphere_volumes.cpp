@@ -34,10 +34,18 @@ double integrateSections(SectionArea sectionArea, double zc, double radius,
   double error = 0.0;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i + 1] <= cuts[i]) continue;
+    // At a cut the area behaves like a half-integer power of the distance to it (the section
+    // radius has a square-root at a pole; a lens deviates as δ^{3/2} from tangency). The smoothstep
+    // z = a + (b − a)(3s² − 2s³) makes z − a ∝ s² at both ends, so the integrand in s is smooth
+    // there and Gauss–Kronrod converges at its full rate instead of bisecting toward the ends.
+    const double a = cuts[i];
+    const double width = cuts[i + 1] - cuts[i];
+    const auto smoothed = [&](double t) {
+      return sectionArea(a + width * t * t * (3.0 - 2.0 * t)) * 6.0 * width * t * (1.0 - t);
+    };
     double pieceError = 0.0;
     volume += boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
-        sectionArea, cuts[i], cuts[i + 1], options.max_depth, options.relative_tolerance,
-        &pieceError);
+        smoothed, 0.0, 1.0, options.max_depth, options.relative_tolerance, &pieceError);
     error += pieceError;
   }
   if (error_estimate) *error_estimate = error;
@@ -66,6 +74,7 @@ double sphereVolume(double radius) {
 }
 
 double sphereVolumeBelow(double zc, double radius, double z) {
+  if (z >= zc + radius) return sphereVolume(radius);  // a whole sphere counts exactly
   const double h = std::clamp(z - (zc - radius), 0.0, 2.0 * radius);
   return kPi * h * h * (3.0 * radius - h) / 3.0;
 }
