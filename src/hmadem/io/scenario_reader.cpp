@@ -1,0 +1,292 @@
+#include "hmadem/io/scenario_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "hmadem/io/scenario_override.hpp"
+#include "hmadem/io/toml_path.hpp"
+
+namespace hmadem::io {
+namespace {
+
+std::string quoteJoin(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+std::string parentOf(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? std::string() : key.substr(0, dot);
+}
+
+// The option nearest to a mistyped value, when within a third of its length.
+std::string closest(const std::string& value, const std::vector<std::string>& options) {
+  std::string best;
+  std::size_t bestDistance = std::max<std::size_t>(1, value.size() / 3) + 1;
+  for (const auto& option : options) {
+    const std::size_t d = editDistance(value, option);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = option;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+ScenarioReader::ScenarioReader(toml::table root, std::string file)
+    : root_(std::move(root)), file_(std::move(file)) {}
+
+ScenarioReader ScenarioReader::fromFile(const std::string& path,
+                                        const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, "", std::nullopt, "a readable TOML file"}, "cannot open file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return fromString(text, path, overrides);
+}
+
+ScenarioReader ScenarioReader::fromString(std::string_view text, const std::string& name,
+                                          const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(name));
+  } catch (const toml::parse_error& e) {
+    throw InputError({name, "", static_cast<int>(e.source().begin.line), "valid TOML"},
+                     std::string(e.description()));
+  }
+  ScenarioReader reader(std::move(root), name);
+  reader.applyOverrides(overrides);
+  return reader;
+}
+
+void ScenarioReader::applyOverrides(const std::vector<std::string>& overrides) {
+  for (const auto& text : overrides) {
+    ScenarioOverride parsed = parseOverride(text);
+    const std::string key = parsed.key;
+    applyOverride(root_, std::move(parsed));
+    overridden_.insert(key);
+  }
+}
+
+// ---- lookup -------------------------------------------------------------------------------
+
+const toml::node* ScenarioReader::find(const std::string& key) const {
+  const toml::node* node = &root_;
+  std::string path;
+  for (const auto& part : splitKey(key)) {
+    const toml::table* table = node->as_table();
+    if (table == nullptr) {
+      throw InputError(context(path, "'" + path + "' to be a table"),
+                       "'" + path + "' is " + describeType(*node) + ", not a table");
+    }
+    node = table->get(part);
+    if (node == nullptr) return nullptr;
+    path += (path.empty() ? "" : ".") + part;
+  }
+  return node;
+}
+
+const toml::node* ScenarioReader::lookup(const std::string& key) {
+  read_.insert(key);
+  return find(key);
+}
+
+const toml::node& ScenarioReader::require(const std::string& key, const std::string& expected) {
+  const toml::node* node = lookup(key);
+  if (node == nullptr) throw InputError(context(key, expected), "missing key");
+  return *node;
+}
+
+bool ScenarioReader::isOverridden(const std::string& key) const {
+  for (std::string k = key; !k.empty(); k = parentOf(k)) {
+    if (overridden_.count(k)) return true;
+  }
+  return false;
+}
+
+InputErrorContext ScenarioReader::context(const std::string& key,
+                                          const std::string& expected) const {
+  if (isOverridden(key)) return {"--set", key, std::nullopt, expected};
+  // The key's own line, or that of the nearest enclosing table that has one ([mold] for a
+  // missing mold.diameter_mm).
+  for (std::string k = key; !k.empty(); k = parentOf(k)) {
+    const toml::node* node = nullptr;
+    try {
+      node = find(k);
+    } catch (const InputError&) {
+    }
+    if (node != nullptr && lineOf(*node) > 0) return {file_, key, lineOf(*node), expected};
+  }
+  return {file_, key, std::nullopt, expected};
+}
+
+// ---- conversions --------------------------------------------------------------------------
+
+double ScenarioReader::toNumber(const toml::node& node, InputErrorContext where,
+                                const Range& range) {
+  double value = 0.0;
+  if (const auto* i = node.as_integer()) {
+    value = static_cast<double>(i->get());
+  } else if (const auto* f = node.as_floating_point()) {
+    value = f->get();
+  } else {
+    where.expected = "a number " + range.describe();
+    throw InputError(where, "is " + describeType(node) + ", not a number");
+  }
+  if (!range.contains(value)) {
+    where.expected = range.describe();
+    throw InputError(where, fmt::format("value {} is out of range", value));
+  }
+  return value;
+}
+
+std::int64_t ScenarioReader::toInteger(const toml::node& node, const std::string& key,
+                                       const IntRange& range) const {
+  const auto* i = node.as_integer();
+  if (i == nullptr) {
+    throw InputError(context(key, "an integer " + range.describe()),
+                     "is " + describeType(node) + ", not an integer");
+  }
+  if (!range.contains(i->get())) {
+    throw InputError(context(key, range.describe()),
+                     fmt::format("value {} is out of range", i->get()));
+  }
+  return i->get();
+}
+
+bool ScenarioReader::toBoolean(const toml::node& node, const std::string& key) const {
+  const auto* b = node.as_boolean();
+  if (b == nullptr) {
+    throw InputError(context(key, "true or false"), "is " + describeType(node) + ", not a boolean");
+  }
+  return b->get();
+}
+
+std::string ScenarioReader::toText(const toml::node& node, const std::string& key) const {
+  const auto* s = node.as_string();
+  if (s == nullptr) {
+    throw InputError(context(key, "a string in quotes"),
+                     "is " + describeType(node) + ", not a string");
+  }
+  return s->get();
+}
+
+std::string ScenarioReader::toChoice(const toml::node& node, const std::string& key,
+                                     const std::vector<std::string>& options) const {
+  const std::string expected = "one of: " + quoteJoin(options);
+  const auto* s = node.as_string();
+  if (s == nullptr) {
+    throw InputError(context(key, expected), "is " + describeType(node) + ", not a string");
+  }
+  const std::string value = s->get();
+  if (std::find(options.begin(), options.end(), value) != options.end()) return value;
+  const std::string near = closest(value, options);
+  throw InputError(
+      context(key, expected),
+      "'" + value + "' is not an option" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+}
+
+// ---- getters ------------------------------------------------------------------------------
+
+double ScenarioReader::number(const std::string& key, Range range) {
+  return toNumber(require(key, "a number " + range.describe()), context(key, ""), range);
+}
+
+double ScenarioReader::number(const std::string& key, Range range, double defaultValue) {
+  const toml::node* node = lookup(key);
+  return node ? toNumber(*node, context(key, ""), range) : defaultValue;
+}
+
+std::int64_t ScenarioReader::integer(const std::string& key, IntRange range) {
+  return toInteger(require(key, "an integer " + range.describe()), key, range);
+}
+
+std::int64_t ScenarioReader::integer(const std::string& key, IntRange range,
+                                     std::int64_t defaultValue) {
+  const toml::node* node = lookup(key);
+  return node ? toInteger(*node, key, range) : defaultValue;
+}
+
+bool ScenarioReader::boolean(const std::string& key) {
+  return toBoolean(require(key, "true or false"), key);
+}
+
+bool ScenarioReader::boolean(const std::string& key, bool defaultValue) {
+  const toml::node* node = lookup(key);
+  return node ? toBoolean(*node, key) : defaultValue;
+}
+
+std::string ScenarioReader::text(const std::string& key) {
+  return toText(require(key, "a string in quotes"), key);
+}
+
+std::string ScenarioReader::text(const std::string& key, const std::string& defaultValue) {
+  const toml::node* node = lookup(key);
+  return node ? toText(*node, key) : defaultValue;
+}
+
+std::string ScenarioReader::choice(const std::string& key,
+                                   const std::vector<std::string>& options) {
+  return toChoice(require(key, "one of: " + quoteJoin(options)), key, options);
+}
+
+std::string ScenarioReader::choice(const std::string& key, const std::vector<std::string>& options,
+                                   const std::string& defaultValue) {
+  const toml::node* node = lookup(key);
+  return node ? toChoice(*node, key, options) : defaultValue;
+}
+
+std::vector<double> ScenarioReader::numbers(const std::string& key, Range range,
+                                            std::size_t minCount) {
+  const std::string expected =
+      fmt::format("an array of at least {} numbers {}", minCount, range.describe());
+  const toml::node& node = require(key, expected);
+  const toml::array* values = node.as_array();
+  if (values == nullptr) {
+    throw InputError(context(key, expected), "is " + describeType(node) + ", not an array");
+  }
+  if (values->size() < minCount) {
+    throw InputError(context(key, expected), fmt::format("has {} values", values->size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < values->size(); ++i) {
+    const toml::node& element = *values->get(i);
+    InputErrorContext where = context(key, "");
+    where.key = fmt::format("{}[{}]", key, i);
+    if (where.file != "--set" && lineOf(element) > 0) where.line = lineOf(element);
+    out.push_back(toNumber(element, where, range));
+  }
+  return out;
+}
+
+bool ScenarioReader::has(const std::string& key) {
+  asked_.insert(key);
+  return find(key) != nullptr;
+}
+
+const toml::table* ScenarioReader::table(const std::string& key) {
+  subtrees_.insert(key);
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return nullptr;
+  if (!node->is_table()) {
+    throw InputError(context(key, "a table"), "is " + describeType(*node) + ", not a table");
+  }
+  return node->as_table();
+}
+
+const toml::array* ScenarioReader::array(const std::string& key) {
+  subtrees_.insert(key);
+  const toml::node* node = lookup(key);
+  if (node == nullptr) return nullptr;
+  if (!node->is_array()) {
+    throw InputError(context(key, "an array"), "is " + describeType(*node) + ", not an array");
+  }
+  return node->as_array();
+}
+
+}  // namespace hmadem::io

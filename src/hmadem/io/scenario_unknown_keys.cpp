@@ -1,0 +1,110 @@
+// ScenarioReader::finish(): every key in the scenario must have been read by someone. A key
+// nothing read is a typo or a key of another scenario type, and silently ignoring it would run
+// a different experiment than the one the user wrote down.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/io/toml_path.hpp"
+
+namespace hmadem::io {
+namespace {
+
+std::string parentOf(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? std::string() : key.substr(0, dot);
+}
+
+std::string leafOf(const std::string& key) {
+  return key.substr(key.rfind('.') + 1);
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0 &&
+         s[prefix.size()] == '.';
+}
+
+}  // namespace
+
+bool ScenarioReader::isRead(const std::string& key) const {
+  if (read_.count(key)) return true;
+  for (std::string k = key; !k.empty(); k = parentOf(k)) {
+    if (subtrees_.count(k)) return true;
+  }
+  return false;
+}
+
+void ScenarioReader::collectUnknown(const toml::table& table, const std::string& prefix,
+                                    std::vector<std::pair<std::string, int>>& unknown) const {
+  for (const auto& [name, node] : table) {
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (isRead(key)) continue;
+    const toml::table* child = node.as_table();
+    if (child != nullptr && !child->empty()) {
+      collectUnknown(*child, key, unknown);
+      continue;
+    }
+    // An empty table is known when something below it was asked for (and defaulted).
+    if (child != nullptr && std::any_of(read_.begin(), read_.end(),
+                                        [&](const std::string& r) { return startsWith(r, key); })) {
+      continue;
+    }
+    // Keys from --set sort after every file line.
+    const int line = isOverridden(key) ? std::numeric_limits<int>::max() : lineOf(node);
+    unknown.emplace_back(key, line);
+  }
+}
+
+std::string ScenarioReader::suggestion(const std::string& key) const {
+  std::vector<std::string> candidates(read_.begin(), read_.end());
+  candidates.insert(candidates.end(), asked_.begin(), asked_.end());
+  candidates.insert(candidates.end(), subtrees_.begin(), subtrees_.end());
+  std::string best;
+  // Near enough to be a typo: an edit distance of at most a third of the key (at least 1), or
+  // the same last part in another section ("diameter_mm" at the top for "mold.diameter_mm").
+  std::size_t bestDistance = std::max<std::size_t>(1, key.size() / 3) + 1;
+  for (const auto& candidate : candidates) {
+    if (candidate == key) continue;
+    std::size_t d = editDistance(key, candidate);
+    if (leafOf(candidate) == leafOf(key)) d = std::min<std::size_t>(d, 1);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+void ScenarioReader::finish() const {
+  std::vector<std::pair<std::string, int>> unknown;
+  collectUnknown(root_, "", unknown);
+  if (unknown.empty()) return;
+  std::stable_sort(unknown.begin(), unknown.end(),
+                   [](const auto& a, const auto& b) { return a.second < b.second; });
+  const std::string& key = unknown.front().first;
+  std::string problem = "unknown key '" + key + "'";
+  const std::string near = suggestion(key);
+  if (!near.empty()) problem += "; did you mean '" + near + "'?";
+  if (unknown.size() > 1) {
+    std::string others;
+    for (std::size_t i = 1; i < unknown.size(); ++i) {
+      others += (i > 1 ? ", '" : "'") + unknown[i].first + "'";
+    }
+    problem += fmt::format(" ({} more unknown: {})", unknown.size() - 1, others);
+  }
+  // Without a suggestion, list what the same section does read.
+  std::string expected;
+  if (near.empty()) {
+    for (const auto& r : read_) {
+      if (parentOf(r) == parentOf(key)) expected += (expected.empty() ? "" : ", ") + r;
+    }
+    if (!expected.empty()) expected = "one of: " + expected;
+  }
+  throw InputError(context(key, expected), problem);
+}
+
+}  // namespace hmadem::io

@@ -1,0 +1,23 @@
+#pragma once
+// Small helpers on dotted TOML keys shared by the scenario reader and the --set overrides.
+
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace hmadem::io {
+
+// "mold.diameter_mm" -> {"mold", "diameter_mm"}; an empty part stays (and is rejected by callers).
+std::vector<std::string> splitKey(const std::string& key);
+
+// "a number", "a string", "true or false", "an array", "a table", "a date", ... for messages.
+std::string describeType(const toml::node& node);
+
+// 1-based line where `node` starts in its file; 0 when unknown (a value made in memory).
+int lineOf(const toml::node& node);
+
+// Edit distance (insertions, deletions, substitutions), for "did you mean" suggestions.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+}  // namespace hmadem::io
