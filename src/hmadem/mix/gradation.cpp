@@ -1,0 +1,83 @@
+#include "hmadem/mix/gradation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hmadem/core/error.hpp"
+
+namespace hmadem::mix {
+
+namespace {
+// Relative tolerance for "the same sieve" (cut-offs and control sieves named by their opening).
+constexpr double kSameSieve = 1e-9;
+}  // namespace
+
+double nearestStandardSieve_mm(double size_mm) {
+  double best = standardSieves_mm().front();
+  for (double sieve : standardSieves_mm())
+    if (std::abs(std::log(sieve / size_mm)) < std::abs(std::log(best / size_mm))) best = sieve;
+  return best;
+}
+
+std::optional<GradationProblem> checkGradation(const std::vector<double>& sieves_mm,
+                                               const std::vector<double>& passing_pct) {
+  if (sieves_mm.size() < 2)
+    return GradationProblem{0, "sieves_mm", "a gradation needs at least two sieves", ">= 2 sieves"};
+  if (passing_pct.size() != sieves_mm.size())
+    return GradationProblem{0, "passing_pct",
+                            "has " + std::to_string(passing_pct.size()) + " values for " +
+                                std::to_string(sieves_mm.size()) + " sieves",
+                            "one value per sieve"};
+  for (std::size_t i = 0; i < sieves_mm.size(); ++i) {
+    if (!std::isfinite(sieves_mm[i]) || sieves_mm[i] <= 0.0)
+      return GradationProblem{i, "sieves_mm", "sieve opening must be positive", "> 0 mm"};
+    if (i > 0 && !(sieves_mm[i] < sieves_mm[i - 1]))
+      return GradationProblem{i, "sieves_mm", "sieves must be listed from the largest down",
+                              "< " + std::to_string(sieves_mm[i - 1]) + " mm"};
+    if (!std::isfinite(passing_pct[i]) || passing_pct[i] < 0.0 || passing_pct[i] > 100.0)
+      return GradationProblem{i, "passing_pct", "percent passing out of range", "0 to 100"};
+    if (i > 0 && passing_pct[i] > passing_pct[i - 1])
+      return GradationProblem{i, "passing_pct",
+                              "percent passing increases as the sieves get smaller",
+                              "<= " + std::to_string(passing_pct[i - 1]) + " (the sieve above)"};
+  }
+  if (passing_pct.front() != 100.0)
+    return GradationProblem{0, "passing_pct", "the largest sieve must pass all the aggregate",
+                            "100"};
+  return std::nullopt;
+}
+
+Gradation::Gradation(std::vector<double> sieves_mm, std::vector<double> passing_pct)
+    : sieves_(std::move(sieves_mm)), passing_(std::move(passing_pct)) {
+  if (const auto bad = checkGradation(sieves_, passing_))
+    throw InputError(
+        InputErrorContext{"", "gradation." + bad->key + "[" + std::to_string(bad->index) + "]",
+                          std::nullopt, bad->expected},
+        bad->problem);
+}
+
+double Gradation::maximumSize_mm() const {
+  std::size_t i = 0;
+  while (i + 1 < sieves_.size() && passing_[i + 1] >= 100.0) ++i;
+  return sieves_[i];
+}
+
+bool Gradation::covers(double size_mm) const {
+  return !sieves_.empty() && size_mm >= sieves_.back() * (1.0 - kSameSieve);
+}
+
+double Gradation::percentPassing(double size_mm) const {
+  if (!covers(size_mm))
+    throw std::domain_error("percent passing asked below the smallest sieve of the gradation");
+  if (size_mm >= sieves_.front()) return 100.0;
+  for (std::size_t i = 1; i < sieves_.size(); ++i) {
+    if (size_mm >= sieves_[i] * (1.0 - kSameSieve)) {
+      if (std::abs(size_mm - sieves_[i]) <= kSameSieve * sieves_[i]) return passing_[i];
+      const double t = std::log(size_mm / sieves_[i]) / std::log(sieves_[i - 1] / sieves_[i]);
+      return passing_[i] + t * (passing_[i - 1] - passing_[i]);
+    }
+  }
+  return passing_.back();
+}
+
+}  // namespace hmadem::mix

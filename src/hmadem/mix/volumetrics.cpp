@@ -1,0 +1,59 @@
+#include "hmadem/mix/volumetrics.hpp"
+
+#include <string>
+
+#include "hmadem/core/error.hpp"
+
+namespace hmadem::mix {
+
+SpecificGravities specificGravities(const MixDesign& mix) {
+  const double pb = mix.binderContent_pct;
+  const double ps = 100.0 - pb;
+  SpecificGravities g;
+  if (!mix.gmm) {
+    g.gse = mix.gsb;
+    g.gmm = 100.0 / (ps / g.gse + pb / mix.gb);
+    g.gmmComputed = true;
+  } else {
+    g.gmm = *mix.gmm;
+    g.gse = ps / (100.0 / g.gmm - pb / mix.gb);
+    const double noAbsorption = 100.0 / (ps / mix.gsb + pb / mix.gb);
+    if (!(g.gse >= mix.gsb * (1.0 - 1e-9)) || 100.0 / g.gmm <= pb / mix.gb)
+      throw InputError(InputErrorContext{"", "gmm", std::nullopt,
+                                         ">= " + std::to_string(noAbsorption) +
+                                             " (G_se >= G_sb) for this G_sb, G_b and binder"},
+                       "G_mm implies an effective aggregate specific gravity below G_sb");
+  }
+  g.absorbedBinder_pct = 100.0 * mix.gb * (g.gse - mix.gsb) / (mix.gsb * g.gse);
+  g.effectiveBinder_pct = pb - g.absorbedBinder_pct * ps / 100.0;
+  return g;
+}
+
+VolumeRatios volumeRatios(const MixDesign& mix) {
+  const double pCut = mix.gradation.percentPassing(mix.cutoff_mm);
+  const double ps = 100.0 - mix.binderContent_pct;
+  const SpecificGravities g = specificGravities(mix);
+  VolumeRatios r;
+  r.fineToCoarse = pCut / (100.0 - pCut);
+  r.binderToCoarse = (g.effectiveBinder_pct / mix.gb) / (ps * (1.0 - pCut / 100.0) / mix.gsb);
+  return r;
+}
+
+Volumetrics volumetricsFromCoarseFraction(const MixDesign& mix, double coarseFraction) {
+  const VolumeRatios r = volumeRatios(mix);
+  Volumetrics v;
+  v.coarse_pct = 100.0 * coarseFraction;
+  v.fine_pct = v.coarse_pct * r.fineToCoarse;
+  v.binder_pct = v.coarse_pct * r.binderToCoarse;
+  v.airVoids_pct = 100.0 - v.coarse_pct - v.fine_pct - v.binder_pct;  // eq. 4-1
+  v.gmm_pct = 100.0 - v.airVoids_pct;
+  v.vma_pct = 100.0 - v.coarse_pct - v.fine_pct;
+  v.vfa_pct = v.vma_pct > 0.0 ? 100.0 * v.binder_pct / v.vma_pct : 0.0;
+  return v;
+}
+
+double airVoidsPct(const MixDesign& mix, double coarseAggregateVolume, double specimenVolume) {
+  return volumetricsFromCoarseFraction(mix, coarseAggregateVolume / specimenVolume).airVoids_pct;
+}
+
+}  // namespace hmadem::mix
