@@ -1,0 +1,44 @@
+#include "hmadem/io/curve_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace hmadem::io {
+
+std::vector<std::string> curveColumns() {
+  return {"time_s",        "step",    "cycle",        "height_mm",
+          "air_voids_pct", "gmm_pct", "pressure_kPa", "kinetic_energy_J"};
+}
+
+CurveWriter::CurveWriter(const std::string& path, std::vector<std::string> columns)
+    : path_(path), columns_(std::move(columns)), file_(std::fopen(path.c_str(), "w")) {
+  if (!file_) {
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  }
+  fmt::print(file_.get(), "{}\n", fmt::join(columns_, ","));
+  std::fflush(file_.get());
+}
+
+void CurveWriter::row(std::span<const double> values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument(
+        fmt::format("{}: row of {} values for {} columns", path_, values.size(), columns_.size()));
+  }
+  // fmt's "{}" is the shortest round-trip representation (Ryu-like), i.e. full precision.
+  fmt::memory_buffer line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) line.push_back(',');
+    fmt::format_to(std::back_inserter(line), "{}", values[i]);
+  }
+  line.push_back('\n');
+  if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() ||
+      std::fflush(file_.get()) != 0) {
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  }
+  ++rows_;
+}
+
+}  // namespace hmadem::io

@@ -1,0 +1,75 @@
+#include "hmadem/io/output_dir.hpp"
+
+#include <array>
+#include <filesystem>
+#include <system_error>
+
+#include "hmadem/core/error.hpp"
+
+namespace hmadem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Files a run writes at the top of its folder (docs/formats/outputs.md).
+constexpr std::array kRunFiles = {"curve.csv", "summary.json", "specimen.csv", "log.txt"};
+
+bool isSnapshotFile(const std::string& name) {
+  const auto startsWith = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  return startsWith("snapshot_") || startsWith("specimen_") || startsWith("walls_") ||
+         name == "index.csv" || name == "snapshots.pvd";
+}
+
+void removeEarlierRun(const fs::path& dir) {
+  for (const char* name : kRunFiles) fs::remove(dir / name);
+  const fs::path snapshots = dir / "snapshots";
+  if (!fs::is_directory(snapshots)) return;
+  for (const auto& entry : fs::directory_iterator(snapshots)) {
+    if (entry.is_regular_file() && isSnapshotFile(entry.path().filename().string())) {
+      fs::remove(entry.path());
+    }
+  }
+}
+
+// Empty, or holding nothing but an empty snapshots/ (a run that stopped before writing).
+bool holdsNothing(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const bool emptySnapshots = entry.path().filename() == "snapshots" && entry.is_directory() &&
+                                fs::is_empty(entry.path());
+    if (!emptySnapshots) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+OutputDir OutputDir::create(const std::string& path, bool force) {
+  const fs::path dir(path);
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir)) {
+      throw InputError({path, "", std::nullopt, "a folder for the results"},
+                       "exists and is not a folder");
+    }
+    if (!holdsNothing(dir)) {
+      if (!force) {
+        throw InputError({path, "", std::nullopt, ""},
+                         "output folder exists and is not empty; use --force to overwrite the "
+                         "results of an earlier run");
+      }
+      removeEarlierRun(dir);
+    }
+  }
+  fs::create_directories(dir / "snapshots", ec);
+  if (ec) {
+    throw InputError({path, "", std::nullopt, "a folder that can be created"},
+                     "cannot create output folder: " + ec.message());
+  }
+  return OutputDir(path);
+}
+
+std::string OutputDir::file(const std::string& name) const {
+  return (fs::path(path_) / name).string();
+}
+
+}  // namespace hmadem::io

@@ -1,0 +1,36 @@
+#include "hmadem/io/run_log.hpp"
+
+#include <fmt/chrono.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <stdexcept>
+
+namespace hmadem::io {
+
+RunLog::RunLog(const std::string& path, bool echo)
+    : path_(path),
+      file_(std::fopen(path.c_str(), "w")),
+      echo_(echo),
+      start_(std::chrono::steady_clock::now()) {
+  if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+void RunLog::line(std::string_view message) {
+  const std::lock_guard lock(mutex_);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const std::time_t now = std::time(nullptr);
+  fmt::print(file_.get(), "{:%Y-%m-%d %H:%M:%S}  +{:.3f} s  {}\n", fmt::localtime(now), elapsed,
+             message);
+  std::fflush(file_.get());
+  if (!echo_) return;
+  if (sink_) {
+    sink_(message);
+  } else {
+    fmt::print(stderr, "{}\n", message);
+  }
+}
+
+}  // namespace hmadem::io

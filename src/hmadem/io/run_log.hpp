@@ -1,0 +1,49 @@
+#pragma once
+// log.txt of a run: what happened, when, in plain timestamped lines (a person reads it after
+// an overnight run; a script greps it). Optionally echoed to the terminal.
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+namespace hmadem::io {
+
+class RunLog {
+ public:
+  // Where echoed lines go; by default stderr. A Progress display passes its message() so
+  // that a log line does not tear its in-place progress line.
+  using EchoSink = std::function<void(std::string_view)>;
+
+  // Creates (truncates) `path`; throws std::runtime_error when it cannot.
+  RunLog(const std::string& path, bool echo);
+
+  // Writes "2024-05-01 14:03:07  +12.345 s  message" and flushes; echoes `message` alone.
+  void line(std::string_view message);
+  template <typename... Args>
+  void print(fmt::format_string<Args...> format, Args&&... args) {
+    line(fmt::format(format, std::forward<Args>(args)...));
+  }
+
+  void setEcho(bool echo) { echo_ = echo; }
+  void setEchoSink(EchoSink sink) { sink_ = std::move(sink); }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::string path_;
+  std::unique_ptr<std::FILE, Close> file_;
+  bool echo_;
+  EchoSink sink_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;  // lines from several threads stay whole
+};
+
+}  // namespace hmadem::io

@@ -1,0 +1,27 @@
+#include "hmadem/io/snapshot_index.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace hmadem::io {
+
+SnapshotIndex::SnapshotIndex(const std::string& path)
+    : path_(path), file_(std::fopen(path.c_str(), "w")) {
+  if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  fmt::print(file_.get(), "{}\n", kHeader);
+  std::fflush(file_.get());
+}
+
+void SnapshotIndex::add(int index, const SnapshotInfo& info, const std::string& vtp,
+                        const std::string& specimen) {
+  fmt::print(file_.get(), "{},{},{},{},{},{}\n", index, info.time_s, info.cycle, info.height_mm,
+             vtp, specimen);
+  if (std::fflush(file_.get()) != 0) {
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  }
+}
+
+}  // namespace hmadem::io

@@ -1,0 +1,43 @@
+// summary.json helpers: the file is complete or absent (no temporary left behind), reads back
+// equal, and NaN (no JSON equivalent) becomes null instead of a broken file.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/io/summary_json.hpp"
+
+namespace hmadem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SummaryJson, WritesAtomicallyAndReadsBack) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hmadem_test_io_json_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "summary.json").string();
+  nlohmann::json summary = {{"protocol", "settle"},
+                            {"particles", 2000},
+                            {"wall_seconds", 12.5},
+                            {"final", {{"height_mm", 112.3}, {"air_voids_pct", 0.1 + 0.2}}}};
+  writeJsonFile(path, summary);
+  writeJsonFile(path, summary);  // replacing an existing file works too
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  const nlohmann::json back = readJsonFile(path);
+  EXPECT_EQ(back, summary);  // doubles round-trip exactly through nlohmann's dump
+  summary["final"]["gmm_pct"] = std::numeric_limits<double>::quiet_NaN();
+  writeJsonFile(path, summary);
+  EXPECT_TRUE(readJsonFile(path)["final"]["gmm_pct"].is_null());
+  std::ofstream(dir / "broken.json") << "{\"a\": ";
+  EXPECT_THROW(readJsonFile((dir / "broken.json").string()), InputError);
+  EXPECT_THROW(readJsonFile((dir / "absent.json").string()), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hmadem::io
