@@ -36,6 +36,24 @@ double quadrantArea(double x, double y, double r) {
   return area;
 }
 
+// Area of the segment of a circle of radius `radius` cut off by a chord that subtends 2·φ at the
+// centre: R²·(θ − sin θ)/2 with θ = 2φ; a series for small θ, where θ − sin θ cancels.
+double segmentArea(double radius, double halfAngle) {
+  const double theta = 2.0 * halfAngle;
+  double thetaMinusSin = 0.0;
+  if (theta < 0.25) {
+    // θ³/3! − θ⁵/5! + θ⁷/7! − θ⁹/9! + θ¹¹/11!; the next term is below 1e-15 of the sum.
+    const double t2 = theta * theta;
+    thetaMinusSin =
+        theta * t2 *
+        (1.0 / 6.0 -
+         t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0 - t2 / 39916800.0))));
+  } else {
+    thetaMinusSin = theta - std::sin(theta);
+  }
+  return 0.5 * radius * radius * thetaMinusSin;
+}
+
 }  // namespace
 
 double circleDiscOverlapArea(double r, double rho, double d) {
@@ -44,13 +62,17 @@ double circleDiscOverlapArea(double r, double rho, double d) {
     const double smaller = std::min(r, rho);
     return kPi * smaller * smaller;
   }
-  // The lens as two circular segments: r²·α + ρ²·β − ½·sqrt(Heron product of d, r, ρ), with α and
-  // β the half angles the common chord subtends at each centre.
-  const double cosAlpha = std::clamp((d * d + r * r - rho * rho) / (2.0 * d * r), -1.0, 1.0);
-  const double cosBeta = std::clamp((d * d + rho * rho - r * r) / (2.0 * d * rho), -1.0, 1.0);
+  // The lens is two circular segments cut off by the common chord. Its half-length h comes from
+  // the Heron product of the triangle (d, r, ρ), whose factors keep their accuracy when the lens
+  // is a sliver; each segment from its half angle. The textbook form
+  // r²·acos(·) + ρ²·acos(·) − ½·sqrt(Heron) cancels large terms for a thin lens of a large ring,
+  // and that noise stalls the adaptive quadrature.
   const double heron = (-d + r + rho) * (d + r - rho) * (d - r + rho) * (d + r + rho);
-  return r * r * std::acos(cosAlpha) + rho * rho * std::acos(cosBeta) -
-         0.5 * std::sqrt(std::max(heron, 0.0));
+  const double h = 0.5 * std::sqrt(std::max(heron, 0.0)) / d;
+  const double toChordFromR = (d * d + r * r - rho * rho) / (2.0 * d);
+  const double toChordFromRho = d - toChordFromR;
+  return segmentArea(r, std::atan2(h, toChordFromR)) +
+         segmentArea(rho, std::atan2(h, toChordFromRho));
 }
 
 double circleRectangleOverlapArea(double cx, double cy, double r, const Rectangle& rect) {

@@ -40,12 +40,19 @@ double integrateSections(SectionArea sectionArea, double zc, double radius,
     // there and Gauss–Kronrod converges at its full rate instead of bisecting toward the ends.
     const double a = cuts[i];
     const double width = cuts[i + 1] - cuts[i];
+    // Boost's tolerance is relative to the integral; adding the constant πR²·width (integrated
+    // exactly by every rule, so the error estimate is unchanged) makes it relative to the
+    // sphere's scale instead. Otherwise a sphere barely touching a boundary would ask for a tiny
+    // sliver to 1e-10 of itself, below the rounding of its section area.
+    const double offset = kPi * radius * radius * width;
     const auto smoothed = [&](double t) {
-      return sectionArea(a + width * t * t * (3.0 - 2.0 * t)) * 6.0 * width * t * (1.0 - t);
+      return sectionArea(a + width * t * t * (3.0 - 2.0 * t)) * 6.0 * width * t * (1.0 - t) +
+             offset;
     };
     double pieceError = 0.0;
     volume += boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
-        smoothed, 0.0, 1.0, options.max_depth, options.relative_tolerance, &pieceError);
+                  smoothed, 0.0, 1.0, options.max_depth, options.relative_tolerance, &pieceError) -
+              offset;
     error += pieceError;
   }
   if (error_estimate) *error_estimate = error;

@@ -15,8 +15,9 @@
 namespace hmadem::analysis {
 
 struct QuadratureOptions {
-  // Requested error of each piece relative to its integral (its L1 norm); 1e-10 leaves the
-  // achieved error far below the 1e-6 of the sphere volume the analysis needs (issue 7).
+  // Requested error of each piece relative to πR²·(its height), the scale of the sphere's volume
+  // over that piece; 1e-10 leaves the achieved error far below the 1e-6 of the sphere volume the
+  // analysis needs (issue 7).
   double relative_tolerance = 1e-10;
   // Bisection depth of the adaptive Gauss–Kronrod rule.
   unsigned max_depth = 15;
