@@ -9,9 +9,9 @@
 namespace hmadem {
 
 struct WallContactPoint {
-  Vec3 normal;            // unit vector from the wall surface toward the sphere centre
-  Vec3 point;             // closest point on the wall surface
-  double overlap = 0.0;   // radius − distance from centre to surface; > 0 means touching
+  Vec3 normal;                // unit vector from the wall surface toward the sphere centre
+  Vec3 point;                 // closest point on the wall surface
+  double overlap = 0.0;       // radius − distance from centre to surface; > 0 means touching
   std::uint32_t feature = 0;  // which face/triangle/part of the wall, stable between steps
 };
 
