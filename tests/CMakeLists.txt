@@ -44,3 +44,24 @@ foreach(script IN LISTS cli_tests)
              WORKING_DIRECTORY ${workdir})
   endif()
 endforeach()
+
+# VTK files read back by VTK's own reader (issue 2). io.vtk_readback.write runs the io VTK test
+# with HMADEM_VTK_SAMPLE_DIR set, so it keeps its sample files (particles, walls, a snapshot
+# series, expected.json) there; io.vtk_readback then reads them with vtkXMLPolyDataReader
+# (Debian python3-vtk9, installed for the system interpreter, which a PATH python may lack).
+if(TARGET unit_test_io_vtk)
+  set(vtk_python ${Python3_EXECUTABLE})
+  execute_process(COMMAND ${vtk_python} -c "import vtkmodules.vtkIOXML" RESULT_VARIABLE vtk_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(vtk_missing AND EXISTS /usr/bin/python3)
+    set(vtk_python /usr/bin/python3)
+  endif()
+  set(vtk_sample_dir ${CMAKE_CURRENT_BINARY_DIR}/vtk-readback)
+  add_test(NAME io.vtk_readback.write
+           COMMAND unit_test_io_vtk --gtest_filter=VtkWriter.SampleReadsBackBitForBit)
+  set_tests_properties(io.vtk_readback.write PROPERTIES FIXTURES_SETUP vtk_sample
+                       ENVIRONMENT "HMADEM_VTK_SAMPLE_DIR=${vtk_sample_dir}")
+  add_test(NAME io.vtk_readback
+           COMMAND ${vtk_python} ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_io_vtk_readback.py ${vtk_sample_dir})
+  set_tests_properties(io.vtk_readback PROPERTIES FIXTURES_REQUIRED vtk_sample)
+endif()
