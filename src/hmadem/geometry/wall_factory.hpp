@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hmadem/core/error.hpp"
 #include "hmadem/core/types.hpp"
 #include "hmadem/geometry/triangle_mesh.hpp"
 #include "hmadem/geometry/wall.hpp"
