@@ -39,5 +39,21 @@ TEST(SummaryJson, WritesAtomicallyAndReadsBack) {
   fs::remove_all(dir);
 }
 
+TEST(SummaryJson, RunSummaryHasTheContractKeys) {
+  RunSummary run{"settle", 2000, 150000, 40.0, {112.3, 31.2, 68.8, 0.0}};
+  const nlohmann::json j = toJson(run);
+  for (const char* key :
+       {"protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"height_mm", "air_voids_pct", "gmm_pct", "cycle"}) {
+    EXPECT_TRUE(j["final"].contains(key)) << key;
+  }
+  // 2000 particles x 150000 steps / 40 s = 7.5e6, exact in doubles.
+  EXPECT_EQ(j["particle_steps_per_second"].get<double>(), 7.5e6);
+  run.wall_seconds = 0.0;
+  EXPECT_TRUE(toJson(run)["particle_steps_per_second"].is_null());
+}
+
 }  // namespace
 }  // namespace hmadem::io

@@ -10,6 +10,23 @@
 
 namespace hmadem::io {
 
+nlohmann::json toJson(const RunSummary& s) {
+  nlohmann::json out;
+  out["protocol"] = s.protocol;
+  out["particles"] = s.particles;
+  out["steps"] = s.steps;
+  out["wall_seconds"] = s.wall_seconds;
+  out["particle_steps_per_second"] =
+      s.wall_seconds > 0 ? nlohmann::json(static_cast<double>(s.particles) *
+                                          static_cast<double>(s.steps) / s.wall_seconds)
+                         : nlohmann::json(nullptr);
+  out["final"] = {{"height_mm", s.final.height_mm},
+                  {"air_voids_pct", s.final.air_voids_pct},
+                  {"gmm_pct", s.final.gmm_pct},
+                  {"cycle", s.final.cycle}};
+  return out;
+}
+
 void writeJsonFile(const std::string& path, const nlohmann::json& value) {
   const std::string temp = path + ".tmp";
   {

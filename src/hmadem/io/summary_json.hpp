@@ -2,11 +2,30 @@
 // summary.json and other JSON files: written whole or not at all (a temporary file in the same
 // folder, then a rename), so a crash never leaves half a summary for a script to trip over.
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 namespace hmadem::io {
+
+// The keys summary.json has at least (DESIGN.md "Interfaces"; docs/formats/outputs.md).
+struct RunSummary {
+  std::string protocol;  // "settle", "sgc", "vibratory", "kneading", ...
+  std::int64_t particles = 0;
+  std::int64_t steps = 0;
+  double wall_seconds = 0.0;
+  struct Final {
+    double height_mm = 0.0;
+    double air_voids_pct = 0.0;
+    double gmm_pct = 0.0;
+    double cycle = 0.0;
+  } final;
+};
+
+// The contract object, with particle_steps_per_second = particles * steps / wall_seconds
+// (null when no time was measured). Callers add their own keys to the result.
+nlohmann::json toJson(const RunSummary& summary);
 
 // Writes `value` pretty-printed (2-space indent, trailing newline) to `path` atomically.
 // NaN and infinite numbers become null (JSON has no NaN). Throws std::runtime_error on failure.
