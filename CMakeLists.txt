@@ -27,6 +27,10 @@ find_package(OpenMP REQUIRED)
 add_library(hmadem_options INTERFACE)
 target_compile_options(hmadem_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict warnings inside libstdc++ string code at -O3 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hmadem_options INTERFACE -Wno-restrict)
+endif()
 if(HMADEM_WERROR)
   target_compile_options(hmadem_options INTERFACE -Werror)
 endif()

@@ -1,0 +1,172 @@
+#include "hmadem/contact/contact_kernels.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+#include "hmadem/core/parallel.hpp"
+
+namespace hmadem {
+
+void computePairForces(const Particles& particles, const ContactModel& model, double massScale,
+                       double dt, PairContacts& contacts) {
+  const auto& pairs = contacts.pairs();
+  auto& history = contacts.history();
+  auto& results = contacts.results();
+  const auto& x = particles.position;
+  const auto& v = particles.velocity;
+  const auto& w = particles.angularVelocity;
+  const auto& r = particles.radius;
+  const auto& m = particles.mass;
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(pairs.size());
+  std::visit(
+      [&](const auto& law) {
+#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
+        for (std::ptrdiff_t k = 0; k < count; ++k) {
+          const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+          const Vec3 d = x[i] - x[j];
+          const double sum = r[i] + r[j];
+          const double distanceSquared = d.squaredNorm();
+          if (distanceSquared >= sum * sum || distanceSquared == 0.0) {
+            history[k].active = 0;
+            results[k] = PairContactResult{};
+            continue;
+          }
+          const double distance = std::sqrt(distanceSquared);
+          ContactGeometry g;
+          g.normal = d / distance;
+          g.overlap = sum - distance;
+          const double armI = r[i] - 0.5 * g.overlap;
+          const double armJ = r[j] - 0.5 * g.overlap;
+          g.relativeVelocity =
+              v[i] - armI * w[i].cross(g.normal) - v[j] - armJ * w[j].cross(g.normal);
+          g.sumRadii = sum;
+          g.effectiveRadius = r[i] * r[j] / sum;
+          g.effectiveMass = massScale * m[i] * m[j] / (m[i] + m[j]);
+          const ContactForce f = law.force(g, history[k], dt);
+          PairContactResult& out = results[k];
+          out.force = f.normal * g.normal + f.tangential;
+          out.moment = -g.normal.cross(f.tangential);
+          out.armI = armI;
+          out.armJ = armJ;
+        }
+      },
+      model);
+}
+
+void computeWallForces(const Particles& particles, const std::vector<Wall>& walls,
+                       const ContactModel& model, double massScale, double dt,
+                       WallContacts& contacts) {
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(contacts.size());
+  std::visit(
+      [&](const auto& law) {
+#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
+        for (std::ptrdiff_t c = 0; c < count; ++c) {
+          const WallCandidate candidate = contacts.candidates()[c];
+          const std::size_t p = candidate.particle;
+          const Wall& wall = walls[candidate.wall];
+          auto& slots = contacts.slots(static_cast<std::size_t>(c));
+          const std::array<WallSlot, kWallSlots> previous = slots;
+          std::size_t used = 0;
+          const Vec3& centre = particles.position[p];
+          const double radius = particles.radius[p];
+          wall.forEachContact(centre, radius, [&](const WallContactPoint& cp) {
+            if (used == kWallSlots) return;  // more than four features at once: ignored
+            WallSlot& slot = slots[used++];
+            slot.history = ContactHistory{};
+            for (const WallSlot& old : previous) {
+              if (old.used != 0 && old.feature == cp.feature) slot.history = old.history;
+            }
+            ContactGeometry g;
+            g.normal = cp.normal;
+            g.overlap = cp.overlap;
+            const double arm = radius - 0.5 * cp.overlap;
+            const Vec3 point = centre - arm * cp.normal;
+            g.relativeVelocity = particles.velocity[p] -
+                                 arm * particles.angularVelocity[p].cross(cp.normal) -
+                                 wall.surfaceVelocity(point);
+            g.sumRadii = 2.0 * radius;  // the wall acts as a mirror particle
+            g.effectiveRadius = radius;
+            g.effectiveMass = massScale * particles.mass[p];
+            const ContactForce f = law.force(g, slot.history, dt);
+            slot.force = f.normal * cp.normal + f.tangential;
+            slot.torque = (-arm * cp.normal).cross(f.tangential);
+            slot.point = point;
+            slot.feature = cp.feature;
+            slot.used = 1;
+          });
+          for (std::size_t s = used; s < kWallSlots; ++s) slots[s] = WallSlot{};
+        }
+      },
+      model);
+}
+
+void gatherContactForces(const PairContacts& pairs, const WallContacts& walls,
+                         Particles& particles) {
+  const auto& results = pairs.results();
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    Vec3 force = Vec3::Zero();
+    Vec3 torque = Vec3::Zero();
+    for (std::uint32_t e = pairs.entryBegin(p); e < pairs.entryEnd(p); ++e) {
+      const std::uint32_t code = pairs.entry(e);
+      const PairContactResult& r = results[code >> 1];
+      if ((code & 1u) == 0) {
+        force += r.force;
+        torque += r.armI * r.moment;
+      } else {
+        force -= r.force;
+        torque += r.armJ * r.moment;
+      }
+    }
+    for (std::uint32_t c = walls.candidateBegin(p); c < walls.candidateEnd(p); ++c) {
+      for (const WallSlot& slot : walls.slots(c)) {
+        force += slot.force;
+        torque += slot.torque;
+      }
+    }
+    particles.force[p] = force;
+    particles.torque[p] = torque;
+  }
+}
+
+void accumulateWallLoads(const WallContacts& contacts, std::vector<Wall>& walls) {
+  for (Wall& wall : walls) {
+    wall.force.setZero();
+    wall.torque.setZero();
+  }
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    Wall& wall = walls[contacts.candidates()[c].wall];
+    for (const WallSlot& slot : contacts.slots(c)) {
+      if (slot.used == 0) continue;
+      wall.force -= slot.force;
+      wall.torque += (slot.point - wall.pose.position).cross(-slot.force);
+    }
+  }
+}
+
+std::vector<WallCandidate> findWallCandidates(const Particles& particles,
+                                              const std::vector<Wall>& walls, double skin) {
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<WallCandidate>> perThread(static_cast<std::size_t>(threads));
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+#pragma omp parallel num_threads(threads) if (n > kParallelThreshold)
+  {
+    auto& local = perThread[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t p = 0; p < n; ++p) {
+      for (std::size_t w = 0; w < walls.size(); ++w) {
+        bool near = false;
+        walls[w].forEachContact(particles.position[p], particles.radius[p] + skin,
+                                [&](const WallContactPoint&) { near = true; });
+        if (near) local.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)});
+      }
+    }
+  }
+  std::vector<WallCandidate> all;
+  for (const auto& local : perThread) all.insert(all.end(), local.begin(), local.end());
+  return all;
+}
+
+}  // namespace hmadem

@@ -1,0 +1,49 @@
+#pragma once
+// The particle–particle contact table: the Verlet pairs with their carried history and the force
+// each pair produced this step. Each particle gathers its pairs' forces in a fixed order through a
+// compressed per-particle index, so no two threads ever write the same particle (no atomics) and
+// the sums are the same for any thread count.
+
+#include <cstdint>
+#include <vector>
+
+#include "hmadem/contact/contact_geometry.hpp"
+#include "hmadem/neighbor/verlet_grid.hpp"
+
+namespace hmadem {
+
+// What one pair did this step. 64 bytes.
+struct PairContactResult {
+  Vec3 force = Vec3::Zero();   // on particle i (particle j gets −force)
+  Vec3 moment = Vec3::Zero();  // −n × f_t; torque on i is armI·moment, on j armJ·moment
+  double armI = 0.0;           // distance from centre i to the contact point (R_i − δ/2)
+  double armJ = 0.0;
+};
+
+class PairContacts {
+ public:
+  // Takes a freshly built sorted pair list, carrying over the history of pairs it already had.
+  void adopt(std::vector<ParticlePair>&& pairs, std::size_t particleCount);
+
+  std::size_t size() const { return pairs_.size(); }
+  const std::vector<ParticlePair>& pairs() const { return pairs_; }
+  std::vector<ContactHistory>& history() { return history_; }
+  const std::vector<ContactHistory>& history() const { return history_; }
+  std::vector<PairContactResult>& results() { return results_; }
+  const std::vector<PairContactResult>& results() const { return results_; }
+  // Pair entries of particle p: values are 2·pair + side (side 0: p is i, 1: p is j).
+  std::uint32_t entryBegin(std::size_t p) const { return start_[p]; }
+  std::uint32_t entryEnd(std::size_t p) const { return start_[p + 1]; }
+  std::uint32_t entry(std::uint32_t k) const { return entries_[k]; }
+  // Pairs in contact at the last force computation.
+  std::size_t touching() const;
+
+ private:
+  std::vector<ParticlePair> pairs_;
+  std::vector<ContactHistory> history_;
+  std::vector<PairContactResult> results_;
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> entries_;
+};
+
+}  // namespace hmadem

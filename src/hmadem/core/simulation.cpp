@@ -1,0 +1,92 @@
+#include "hmadem/core/simulation.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "hmadem/contact/contact_kernels.hpp"
+#include "hmadem/core/error.hpp"
+#include "hmadem/motion/leapfrog.hpp"
+
+namespace hmadem {
+
+Simulation::Simulation(Scene scene, VerletGridSettings neighbor)
+    : scene_(std::move(scene)), grid_(neighbor) {}
+
+void Simulation::step() {
+  driveWalls();
+  updateNeighbours();
+  computeContactForces();
+  applyContactForces();
+  integrate();
+  scene_.time += scene_.dt;
+  ++scene_.step;
+}
+
+void Simulation::driveWalls() {
+  for (const WallDriver& driver : drivers_) driver(scene_);
+  for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
+    Wall& wall = scene_.walls[w];
+    const double reach = w < wallReach_.size() ? wallReach_[w] : 0.0;
+    wallTravel_ = std::max(
+        wallTravel_, (wall.velocity.norm() + wall.angularVelocity.norm() * reach) * scene_.dt);
+    wall.advance(scene_.dt);
+  }
+}
+
+void Simulation::updateNeighbours() {
+  const Particles& particles = scene_.particles;
+  const bool pairsStale = grid_.needsRebuild(particles.position);
+  const bool wallsStale = !pairsStale && !scene_.walls.empty() &&
+                          grid_.maxDisplacement(particles.position) + wallTravel_ > grid_.skin();
+  if (!pairsStale && !wallsStale) return;
+
+  std::vector<ParticlePair> pairs;
+  grid_.build(particles.position, particles.radius, pairs);
+  pairs_.adopt(std::move(pairs), particles.size());
+  wallContacts_.adopt(findWallCandidates(particles, scene_.walls, grid_.skin()), particles.size());
+  wallTravel_ = 0.0;
+  wallReach_.assign(scene_.walls.size(), 0.0);
+  for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
+    for (std::size_t p = 0; p < particles.size(); ++p) {
+      wallReach_[w] =
+          std::max(wallReach_[w], (particles.position[p] - scene_.walls[w].pose.position).norm() +
+                                      particles.radius[p]);
+    }
+  }
+}
+
+void Simulation::computeContactForces() {
+  computePairForces(scene_.particles, scene_.particleLaw, scene_.inertialMassScale, scene_.dt,
+                    pairs_);
+  computeWallForces(scene_.particles, scene_.walls, scene_.wallLaw, scene_.inertialMassScale,
+                    scene_.dt, wallContacts_);
+}
+
+void Simulation::applyContactForces() {
+  gatherContactForces(pairs_, wallContacts_, scene_.particles);
+  accumulateWallLoads(wallContacts_, scene_.walls);
+}
+
+void Simulation::integrate() {
+  integrateLeapfrog(scene_.particles,
+                    {scene_.gravity, scene_.localDamping, scene_.inertialMassScale}, scene_.dt);
+}
+
+double Simulation::kineticEnergy() const {
+  return hmadem::kineticEnergy(scene_.particles, scene_.inertialMassScale);
+}
+
+void Simulation::checkFinite() const {
+  const Particles& particles = scene_.particles;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    if (!particles.position[p].allFinite() || !particles.velocity[p].allFinite()) {
+      throw InstabilityError(fmt::format(
+          "particle {} has a non-finite position or velocity at t = {:.6g} s (step {}): the time "
+          "step is too large for the contact stiffness, or a wall moved too fast",
+          p, scene_.time, scene_.step));
+    }
+  }
+}
+
+}  // namespace hmadem

@@ -1,0 +1,57 @@
+#pragma once
+// The DEM cycle of chapter 2 (figure 2.2 of the founding document), one readable function:
+// drivers move walls → broad phase (only when the skin is used up) → narrow phase and contact
+// laws → forces gathered per particle and on walls → gravity, external forces, local damping and
+// leapfrog integration.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "hmadem/contact/pair_contacts.hpp"
+#include "hmadem/contact/wall_contacts.hpp"
+#include "hmadem/core/scene.hpp"
+#include "hmadem/neighbor/verlet_grid.hpp"
+
+namespace hmadem {
+
+class Simulation {
+ public:
+  // A wall driver sets wall velocities (and anything else it controls) before walls move.
+  using WallDriver = std::function<void(Scene&)>;
+
+  explicit Simulation(Scene scene, VerletGridSettings neighbor = {});
+
+  void step();
+  void run(std::uint64_t steps) {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+  }
+  void addWallDriver(WallDriver driver) { drivers_.push_back(std::move(driver)); }
+
+  Scene& scene() { return scene_; }
+  const Scene& scene() const { return scene_; }
+  const PairContacts& pairContacts() const { return pairs_; }
+  const WallContacts& wallContacts() const { return wallContacts_; }
+  const VerletGrid& neighborGrid() const { return grid_; }
+
+  double kineticEnergy() const;
+  // Throws InstabilityError when a position or velocity is not finite.
+  void checkFinite() const;
+
+ private:
+  void driveWalls();
+  void updateNeighbours();
+  void computeContactForces();
+  void applyContactForces();
+  void integrate();
+
+  Scene scene_;
+  VerletGrid grid_;
+  PairContacts pairs_;
+  WallContacts wallContacts_;
+  std::vector<WallDriver> drivers_;
+  double wallTravel_ = 0.0;  // bound on wall surface motion since the last neighbour build (m)
+  std::vector<double> wallReach_;  // farthest particle from each wall's pose at the last build
+};
+
+}  // namespace hmadem

@@ -1,0 +1,57 @@
+#include "hmadem/motion/leapfrog.hpp"
+
+#include <cmath>
+
+#include "hmadem/core/parallel.hpp"
+
+namespace hmadem {
+namespace {
+
+// Cundall local damping of one vector, component by component.
+Vec3 dampedLocally(const Vec3& force, const Vec3& velocity, double alpha) {
+  Vec3 out;
+  for (int a = 0; a < 3; ++a) {
+    const double sign = velocity[a] > 0.0 ? 1.0 : (velocity[a] < 0.0 ? -1.0 : 0.0);
+    out[a] = force[a] - alpha * std::abs(force[a]) * sign;
+  }
+  return out;
+}
+
+}  // namespace
+
+void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+  const double alpha = settings.localDamping;
+  const double scale = settings.inertialMassScale;
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    if (particles.isFixed(p)) {
+      particles.position[p] += dt * particles.velocity[p];
+      continue;
+    }
+    const double mass = particles.mass[p];
+    const Vec3 total = particles.force[p] + particles.externalForce[p] + mass * settings.gravity;
+    const Vec3 force = alpha > 0.0 ? dampedLocally(total, particles.velocity[p], alpha) : total;
+    particles.velocity[p] += (dt / (scale * mass)) * force;
+    particles.position[p] += dt * particles.velocity[p];
+
+    if (!particles.rotates(p)) continue;
+    const Vec3 torque =
+        alpha > 0.0 ? dampedLocally(particles.torque[p], particles.angularVelocity[p], alpha)
+                    : particles.torque[p];
+    particles.angularVelocity[p] += (dt / (scale * particles.inertia[p])) * torque;
+  }
+}
+
+double kineticEnergy(const Particles& particles, double inertialMassScale) {
+  double sum = 0.0;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+#pragma omp parallel for reduction(+ : sum) schedule(static) if (n > kParallelThreshold)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    sum += particles.mass[p] * particles.velocity[p].squaredNorm() +
+           particles.inertia[p] * particles.angularVelocity[p].squaredNorm();
+  }
+  return 0.5 * inertialMassScale * sum;
+}
+
+}  // namespace hmadem

@@ -1,0 +1,65 @@
+#pragma once
+// Broad phase: a hashed cell grid with a Verlet skin, suited to wide size ranges (10:1 in diameter
+// for 2.36–25 mm mixtures). The cell size follows the small particles; a large particle is
+// entered in every cell its skin-inflated bounding box covers, and each candidate pair is kept
+// only in the cell that holds the lower corner of the two boxes' intersection, so it is found
+// exactly once without a global hash set. The list is rebuilt only when some particle has moved
+// more than half the skin since the last build.
+
+#include <cstdint>
+#include <vector>
+
+#include "hmadem/core/types.hpp"
+
+namespace hmadem {
+
+struct ParticlePair {
+  std::uint32_t i;  // i < j
+  std::uint32_t j;
+  friend bool operator<(const ParticlePair& a, const ParticlePair& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  }
+  friend bool operator==(const ParticlePair& a, const ParticlePair& b) = default;
+};
+
+struct VerletGridSettings {
+  double skin_m = 0.0;  // extra distance kept in the list; 0: automatic (0.3 × smallest radius)
+  double cellSize_m = 0.0;  // 0: automatic (smallest diameter + skin, at least 1/8 of the largest)
+};
+
+class VerletGrid {
+ public:
+  explicit VerletGrid(VerletGridSettings settings = {}) : settings_(settings) {}
+
+  // All pairs whose surfaces are closer than the skin, sorted by (i, j). Remembers the positions.
+  void build(const std::vector<Vec3>& position, const std::vector<double>& radius,
+             std::vector<ParticlePair>& pairs);
+  // The largest displacement of a particle since the last build (m).
+  double maxDisplacement(const std::vector<Vec3>& position) const;
+  bool needsRebuild(const std::vector<Vec3>& position) const {
+    return built_ == false || position.size() != reference_.size() ||
+           2.0 * maxDisplacement(position) > skin_;
+  }
+  double skin() const { return skin_; }
+  double cellSize() const { return cell_; }
+  std::uint64_t builds() const { return builds_; }
+
+ private:
+  struct Entry {
+    std::uint32_t particle;
+    std::int32_t cx, cy, cz;
+  };
+  std::uint32_t bucketOf(std::int32_t cx, std::int32_t cy, std::int32_t cz) const;
+  void chooseSizes(const std::vector<double>& radius);
+
+  VerletGridSettings settings_;
+  double skin_ = 0.0;
+  double cell_ = 0.0;
+  bool built_ = false;
+  std::uint64_t builds_ = 0;
+  std::vector<Vec3> reference_;
+  std::vector<std::uint32_t> bucketStart_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace hmadem
