@@ -91,7 +91,7 @@ TEST(VtkWriter, SampleReadsBackBitForBit) {
   // A wall mesh: the open-top box of a 0.1 m cube (5 faces, 10 triangles).
   const std::vector<Vec3> corners = {{0, 0, 0},   {0.1, 0, 0},   {0.1, 0.1, 0},   {0, 0.1, 0},
                                      {0, 0, 0.1}, {0.1, 0, 0.1}, {0.1, 0.1, 0.1}, {0, 0.1, 0.1}};
-  const std::vector<std::array<std::int32_t, 3>> triangles = {
+  const std::vector<std::array<std::uint32_t, 3>> triangles = {
       {0, 2, 1}, {0, 3, 2}, {0, 1, 5}, {0, 5, 4}, {1, 2, 6},
       {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   const std::vector<double> wallId = {0, 0, 1, 1, 2, 2, 3, 3, 4, 4};
@@ -129,7 +129,7 @@ TEST(VtkWriter, RejectsMismatchedArrays) {
   view.radius = view.radius.first(3);
   EXPECT_THROW(writeParticlesVtp("unused.vtp", view), std::invalid_argument);
   const std::vector<Vec3> corners = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  const std::vector<std::array<std::int32_t, 3>> bad = {{0, 1, 3}};
+  const std::vector<std::array<std::uint32_t, 3>> bad = {{0, 1, 3}};
   EXPECT_THROW(writeTrianglesVtp("unused.vtp", {corners, bad}), std::invalid_argument);
 }
 

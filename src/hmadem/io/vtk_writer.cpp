@@ -148,8 +148,8 @@ void writeTrianglesVtp(const std::string& path, const TriangleMeshView& mesh,
   connectivity.reserve(3 * nCells);
   offsets.reserve(nCells);
   for (const auto& t : mesh.triangles) {
-    for (const std::int32_t v : t) {
-      if (v < 0 || static_cast<std::size_t>(v) >= nPoints) {
+    for (const std::uint32_t v : t) {
+      if (v >= nPoints) {
         throw std::invalid_argument(
             fmt::format("VTK output: triangle vertex {} outside 0..{}", v, nPoints));
       }

@@ -31,10 +31,11 @@ struct ScalarArray {
   std::span<const double> values;
 };
 
-// A triangle mesh: vertex positions (m) and three vertex indices per triangle.
+// A triangle mesh: vertex positions (m) and three vertex indices per triangle (the layout of
+// the engine's TriangleMesh, so its vertices() and triangles() pass straight in).
 struct TriangleMeshView {
   std::span<const Vec3> vertices;
-  std::span<const std::array<std::int32_t, 3>> triangles;
+  std::span<const std::array<std::uint32_t, 3>> triangles;
 };
 
 // Writes particles with point data `radius`, `velocity` (3 components), `body` and any
