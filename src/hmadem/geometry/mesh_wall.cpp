@@ -67,6 +67,10 @@ int MeshWall::collectContacts(const Vec3& c, double radius, ContactBuffer& out) 
   const double tie = 1e-10 * r2;  // squared-distance rounding of one point computed twice
   int count = 0;
   m.grid().forEachTriangleNear(c, radius, [&](std::uint32_t t) {
+    // Most candidates from the grid are out of reach of the triangle's plane: a dot product
+    // rejects them before the closest-point search.
+    const double height = m.normals()[t].dot(c - m.vertices()[m.triangles()[t][0]]);
+    if (height >= radius || height <= -radius) return;
     const TriangleClosestPoint cp = closestOn(m, t, c);
     const Vec3 d = c - cp.point;
     const double d2 = d.squaredNorm();
