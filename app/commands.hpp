@@ -14,5 +14,6 @@ using CommandRunner = std::function<ExitCode()>;
 // Registration functions, one per subcommand file. Each adds its subcommand to `root` and sets
 // `runner` when that subcommand is chosen.
 // (one line per subcommand file, e.g. void addMixCommand(CLI::App&, CommandRunner&);)
+void addVoidsCommand(CLI::App& root, CommandRunner& runner);
 
 }  // namespace hmadem::app
