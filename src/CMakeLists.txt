@@ -18,7 +18,7 @@ endfunction()
 
 # Pure libraries (no engine): they only share core/ headers such as error.hpp.
 hmadem_library(rheology DIRS rheology DEPENDS Ceres::ceres)
-hmadem_library(mix DIRS mix)
+hmadem_library(mix DIRS mix DEPENDS tomlplusplus::tomlplusplus)
 hmadem_library(analysis DIRS analysis DEPENDS Boost::headers)
 # The DEM engine: scene, walls, broad phase, contact laws, integration, wall drivers.
 hmadem_library(engine DIRS core geometry neighbor contact motion control DEPENDS hmadem_rheology)

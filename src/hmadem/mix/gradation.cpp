@@ -1,5 +1,7 @@
 #include "hmadem/mix/gradation.hpp"
 
+#include <fmt/core.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -33,13 +35,13 @@ std::optional<GradationProblem> checkGradation(const std::vector<double>& sieves
       return GradationProblem{i, "sieves_mm", "sieve opening must be positive", "> 0 mm"};
     if (i > 0 && !(sieves_mm[i] < sieves_mm[i - 1]))
       return GradationProblem{i, "sieves_mm", "sieves must be listed from the largest down",
-                              "< " + std::to_string(sieves_mm[i - 1]) + " mm"};
+                              fmt::format("< {:g} mm", sieves_mm[i - 1])};
     if (!std::isfinite(passing_pct[i]) || passing_pct[i] < 0.0 || passing_pct[i] > 100.0)
       return GradationProblem{i, "passing_pct", "percent passing out of range", "0 to 100"};
     if (i > 0 && passing_pct[i] > passing_pct[i - 1])
       return GradationProblem{i, "passing_pct",
                               "percent passing increases as the sieves get smaller",
-                              "<= " + std::to_string(passing_pct[i - 1]) + " (the sieve above)"};
+                              fmt::format("<= {:g} (the sieve above)", passing_pct[i - 1])};
   }
   if (passing_pct.front() != 100.0)
     return GradationProblem{0, "passing_pct", "the largest sieve must pass all the aggregate",
