@@ -351,7 +351,14 @@ void addVoidsCommand(CLI::App& root, CommandRunner& runner) {
   cmd->add_option("--snapshot", o->snapshot, "analyse snapshot K of snapshots/index.csv")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--specimen", o->specimen, "specimen CSV (x_mm, y_mm, z_mm, radius_mm, body)");
-  const auto positive = CLI::PositiveNumber;
+  const CLI::Validator positive(
+      [](std::string& text) {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && value > 0.0
+                   ? std::string()
+                   : "must be a number > 0, not " + text;
+      },
+      "> 0");
   auto* diameter =
       cmd->add_option("--diameter-mm", o->diameter_mm, "cylinder diameter")->check(positive);
   auto* height = cmd->add_option("--height-mm", o->height_mm, "top minus bottom")->check(positive);
