@@ -1,0 +1,197 @@
+// `hmadem fit-burgers DATA.csv --temperature-C T -o DIR`: dynamic modulus data of the mastic →
+// sigmoidal master curve with shift factors fitted jointly (eq. 3.22, 3.23) → master curve at the
+// compaction temperature → Burgers parameters (eq. 3.16, 3.13). Chapter 3 of the founding
+// document, steps 4–7 of section 3.5.
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "hmadem/core/error.hpp"
+#include "hmadem/io/burgers_fit_report.hpp"
+#include "hmadem/io/dynamic_modulus_csv.hpp"
+#include "hmadem/rheology/burgers_fit.hpp"
+#include "hmadem/rheology/master_curve_fit.hpp"
+
+namespace hmadem::app {
+namespace {
+
+struct FitBurgersOptions {
+  std::string data;
+  double temperature_C = 0.0;
+  double referenceTemperature_C = 20.0;
+  std::string shift;              // empty: wlf (3+ temperatures), arrhenius (2), none (1)
+  std::vector<double> window_Hz;  // empty: the data's frequency range
+  std::string outputDir;
+  bool force = false;
+  int pointsPerDecade = 10;
+};
+
+rheology::ShiftForm chooseShift(const FitBurgersOptions& o, std::size_t temperatures) {
+  if (o.shift.empty()) {
+    if (temperatures >= 3) return rheology::ShiftForm::Wlf;
+    return temperatures == 2 ? rheology::ShiftForm::Arrhenius : rheology::ShiftForm::None;
+  }
+  static const std::map<std::string, rheology::ShiftForm> forms = {
+      {"wlf", rheology::ShiftForm::Wlf},
+      {"arrhenius", rheology::ShiftForm::Arrhenius},
+      {"polynomial", rheology::ShiftForm::Polynomial}};
+  return forms.at(o.shift);  // CLI11 has checked the name
+}
+
+// Warnings about extrapolation: a target temperature outside the tested ones, and a window whose
+// reduced frequencies lie outside those the data covers (the sigmoid's asymptotes then decide).
+std::vector<std::string> extrapolationWarnings(const rheology::DynamicModulusData& data,
+                                               const rheology::MasterCurveFit& fit,
+                                               const FitBurgersOptions& o, double lo, double hi) {
+  std::vector<std::string> warnings;
+  const auto temperatures = data.temperatures();
+  const double tMin = temperatures.front(), tMax = temperatures.back();
+  const double logAt = fit.curve.shift.log10At(o.temperature_C);
+  constexpr double kFar_C = 10.0;  // beyond this distance from the data, say it
+  if (o.temperature_C > tMax + kFar_C || o.temperature_C < tMin - kFar_C) {
+    warnings.push_back(fmt::format(
+        "target temperature {:g} °C is outside the tested {:g}–{:g} °C: the master curve is "
+        "extrapolated by the {} shift (log10 a_T = {:.2f})",
+        o.temperature_C, tMin, tMax, rheology::shiftFormName(fit.curve.shift.form), logAt));
+  }
+  double rMin = INFINITY, rMax = -INFINITY;
+  for (const auto& r : fit.residuals) {
+    rMin = std::min(rMin, r.log10ReducedFrequency_Hz);
+    rMax = std::max(rMax, r.log10ReducedFrequency_Hz);
+  }
+  const double wMin = std::log10(lo) + logAt, wMax = std::log10(hi) + logAt;
+  if (wMin < rMin - 0.5 || wMax > rMax + 0.5) {
+    warnings.push_back(fmt::format(
+        "the window {:g}–{:g} Hz at {:g} °C is reduced frequency 10^{:.1f}–10^{:.1f} Hz at {:g} "
+        "°C, "
+        "the data cover 10^{:.1f}–10^{:.1f} Hz: the Burgers fit sees the sigmoid's extrapolation",
+        lo, hi, o.temperature_C, wMin, wMax, fit.curve.shift.referenceTemperature_C, rMin, rMax));
+  }
+  return warnings;
+}
+
+ExitCode run(const FitBurgersOptions& o, const std::string& commandLine) {
+  // Everything the user gave is checked before fitting.
+  const rheology::DynamicModulusData data = io::readDynamicModulusCsv(o.data);
+  const std::size_t temperatures = data.temperatures().size();
+  if (!o.shift.empty() && temperatures == 1) {
+    throw InputError({o.data, "temperature_C", std::nullopt, "two or more test temperatures"},
+                     "--shift " + o.shift + " was requested but the data has a single temperature");
+  }
+  if (temperatures == 1 && std::abs(o.temperature_C - data.points.front().temperature_C) > 0.05) {
+    throw InputError({"", "--temperature-C", std::nullopt,
+                      fmt::format("{:g} (the only temperature of {})",
+                                  data.points.front().temperature_C, o.data)},
+                     "data at a single temperature cannot be shifted to another one");
+  }
+  const double lo = o.window_Hz.empty() ? data.minFrequency_Hz() : o.window_Hz[0];
+  const double hi = o.window_Hz.empty() ? data.maxFrequency_Hz() : o.window_Hz[1];
+  if (!(lo > 0.0) || !(hi > lo)) {
+    throw InputError({"", "--frequency-window-Hz", std::nullopt, "0 < LO < HI"},
+                     fmt::format("bad window {:g} {:g}", lo, hi));
+  }
+  const std::filesystem::path dir(o.outputDir);
+  if (std::filesystem::exists(dir / "fit.json") && !o.force) {
+    throw InputError({(dir / "fit.json").string(), "-o", std::nullopt, "--force to overwrite"},
+                     "output exists");
+  }
+
+  const rheology::ShiftForm shift = chooseShift(o, temperatures);
+  const rheology::MasterCurveFit master =
+      rheology::fitMasterCurve(data, {shift, o.referenceTemperature_C});
+  if (shift == rheology::ShiftForm::Wlf &&
+      master.curve.shift.coefficients[1] + o.temperature_C - o.referenceTemperature_C <= 0.0) {
+    throw InputError({"", "--temperature-C", std::nullopt,
+                      fmt::format("> {:g} °C (the pole of the fitted WLF shift)",
+                                  o.referenceTemperature_C - master.curve.shift.coefficients[1])},
+                     "target temperature below the WLF pole");
+  }
+  const rheology::BurgersFitTarget target =
+      rheology::burgersTarget(master.curve, data, o.temperature_C, lo, hi, o.pointsPerDecade);
+  const rheology::BurgersFit burgers = rheology::fitBurgers(target);
+
+  io::BurgersFitReport report{
+      o.data, o.temperature_C, lo,      hi,      extrapolationWarnings(data, master, o, lo, hi),
+      &data,  &master,         &target, &burgers};
+  if (data.hasPhaseAngle() && target.phaseFrequency_Hz.empty()) {
+    report.warnings.push_back(
+        "no measured phase angle falls inside the window once shifted to the target temperature: "
+        "the Burgers fit uses |E*| alone, and eta1 is weakly determined");
+  }
+  if (!burgers.statistics.covarianceAvailable) {
+    report.warnings.push_back("the Burgers Jacobian is rank deficient: no standard errors");
+  }
+  std::filesystem::create_directories(dir);
+  io::writeFitJson(report, (dir / "fit.json").string());
+  io::writeBurgersToml(report, commandLine, (dir / "burgers.toml").string());
+  io::writeFitSvg(report, (dir / "fit.svg").string());
+
+  for (const auto& w : report.warnings) fmt::print(stderr, "hmadem: warning: {}\n", w);
+  const auto& m = master.curve;
+  fmt::print(
+      "master curve ({} shift, T_ref {:g} °C): delta {:.4f} alpha {:.4f} beta {:.4f} "
+      "gamma {:.4f}; R² {:.5f}, residual {:.4f} (log10), {} points\n",
+      rheology::shiftFormName(m.shift.form), m.shift.referenceTemperature_C, m.sigmoid.delta,
+      m.sigmoid.alpha, m.sigmoid.beta, m.sigmoid.gamma, master.statistics.rSquared,
+      master.statistics.residualStdDev, master.statistics.points);
+  const auto& p = burgers.parameters;
+  const double* se = burgers.standardErrors;
+  fmt::print(
+      "Burgers at {:g} °C over {:g}–{:g} Hz: E1 {:.4g} ± {:.2g} MPa, eta1 {:.4g} ± {:.2g} "
+      "MPa·s, E2 {:.4g} ± {:.2g} MPa, eta2 {:.4g} ± {:.2g} MPa·s; R² {:.5f} ({} phase "
+      "points)\n",
+      o.temperature_C, lo, hi, p.maxwellStiffness, se[0], p.maxwellViscosity, se[1],
+      p.kelvinStiffness, se[2], p.kelvinViscosity, se[3], burgers.statistics.rSquared,
+      target.phaseFrequency_Hz.size());
+  fmt::print("wrote {}/fit.json, burgers.toml, fit.svg\n", o.outputDir);
+  return 0;
+}
+
+}  // namespace
+
+void addFitBurgersCommand(CLI::App& root, CommandRunner& runner) {
+  auto options = std::make_shared<FitBurgersOptions>();
+  CLI::App* cmd = root.add_subcommand(
+      "fit-burgers",
+      "Fit a sigmoidal master curve with shift factors to dynamic modulus data (columns "
+      "temperature_C, frequency_Hz, dynamic_modulus_MPa[, phase_angle_deg]) and the Burgers "
+      "parameters E1, eta1, E2, eta2 at a target temperature. Writes fit.json, burgers.toml "
+      "(a [contact.burgers] table) and fit.svg.");
+  cmd->add_option("DATA.csv", options->data, "dynamic modulus data")->required();
+  cmd->add_option("--temperature-C", options->temperature_C, "target (compaction) temperature, °C")
+      ->required();
+  cmd->add_option("--reference-temperature-C", options->referenceTemperature_C,
+                  "reference temperature of the master curve, °C")
+      ->capture_default_str();
+  cmd->add_option("--shift", options->shift,
+                  "shift function: wlf, arrhenius or polynomial (default: wlf with 3+ "
+                  "temperatures, arrhenius with 2)")
+      ->check(CLI::IsMember({"wlf", "arrhenius", "polynomial"}));
+  cmd->add_option("--frequency-window-Hz", options->window_Hz,
+                  "LO HI: frequencies of the Burgers fit at the target temperature (default: "
+                  "the data's frequency range)")
+      ->expected(2);
+  cmd->add_option("--points-per-decade", options->pointsPerDecade,
+                  "samples of the master curve per decade inside the window")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 200));
+  cmd->add_option("-o,--output", options->outputDir, "output folder")->required();
+  cmd->add_flag("--force", options->force, "overwrite an existing fit.json");
+  cmd->callback([options, &runner] {
+    runner = [options] {
+      std::string commandLine = fmt::format("hmadem fit-burgers {} --temperature-C {:g}",
+                                            options->data, options->temperature_C);
+      if (!options->shift.empty()) commandLine += " --shift " + options->shift;
+      return run(*options, commandLine);
+    };
+  });
+}
+
+}  // namespace hmadem::app
