@@ -17,5 +17,6 @@ using CommandRunner = std::function<ExitCode()>;
 void addFitBurgersCommand(CLI::App& root, CommandRunner& runner);
 void addVoidsCommand(CLI::App& root, CommandRunner& runner);
 void addMixCommand(CLI::App& root, CommandRunner& runner);
+void addVerifyContactCommand(CLI::App& root, CommandRunner& runner);
 
 }  // namespace hmadem::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hmadem::app::addFitBurgersCommand(root, runner);
   hmadem::app::addVoidsCommand(root, runner);
   hmadem::app::addMixCommand(root, runner);
+  hmadem::app::addVerifyContactCommand(root, runner);
 
   try {
     root.parse(argc, argv);

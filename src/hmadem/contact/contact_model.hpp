@@ -4,11 +4,12 @@
 
 #include <variant>
 
+#include "hmadem/contact/burgers_law.hpp"
 #include "hmadem/contact/linear_law.hpp"
 
 namespace hmadem {
 
-using ContactModel = std::variant<LinearLaw>;
+using ContactModel = std::variant<LinearLaw, BurgersLaw>;
 
 // Stiffness the time step must resolve for a contact of the given radii sum.
 inline double maxStiffness(const ContactModel& model, double sumRadii) {
