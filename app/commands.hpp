@@ -14,9 +14,10 @@ using CommandRunner = std::function<ExitCode()>;
 // Registration functions, one per subcommand file. Each adds its subcommand to `root` and sets
 // `runner` when that subcommand is chosen.
 // (one line per subcommand file, e.g. void addMixCommand(CLI::App&, CommandRunner&);)
+void addRunCommand(CLI::App& root, CommandRunner& runner);
+void addMixCommand(CLI::App& root, CommandRunner& runner);
 void addFitBurgersCommand(CLI::App& root, CommandRunner& runner);
 void addVoidsCommand(CLI::App& root, CommandRunner& runner);
-void addMixCommand(CLI::App& root, CommandRunner& runner);
 void addVerifyContactCommand(CLI::App& root, CommandRunner& runner);
 
 }  // namespace hmadem::app

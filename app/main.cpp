@@ -15,9 +15,10 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", "hmadem 0.1.0");
   hmadem::app::CommandRunner runner;
   // One line per subcommand file (see commands.hpp).
+  hmadem::app::addRunCommand(root, runner);
+  hmadem::app::addMixCommand(root, runner);
   hmadem::app::addFitBurgersCommand(root, runner);
   hmadem::app::addVoidsCommand(root, runner);
-  hmadem::app::addMixCommand(root, runner);
   hmadem::app::addVerifyContactCommand(root, runner);
 
   try {

@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(Python3 COMPONENTS Interpreter)
+# Python tests need Debian's python3-vtk9 and matplotlib, installed for the system interpreter,
+# which a python first on PATH (pyenv, venv) may lack.
+set(hmadem_python ${Python3_EXECUTABLE})
+execute_process(COMMAND ${hmadem_python} -c "import vtkmodules.vtkIOXML" RESULT_VARIABLE vtk_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(vtk_missing AND EXISTS /usr/bin/python3)
+  set(hmadem_python /usr/bin/python3)
+endif()
 
 # Every tests/{unit,physics,integration}/test_<module>_*.cpp is one GoogleTest executable. The
 # <module> word picks the library it links, so a test builds only what it exercises.
@@ -37,7 +45,7 @@ foreach(script IN LISTS cli_tests)
   set(workdir ${CMAKE_CURRENT_BINARY_DIR}/cli-work/${name})
   file(MAKE_DIRECTORY ${workdir})
   if(ext STREQUAL ".py")
-    add_test(NAME cli.${name} COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR}
+    add_test(NAME cli.${name} COMMAND ${hmadem_python} ${script} $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR}
              WORKING_DIRECTORY ${workdir})
   else()
     add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR}
@@ -50,12 +58,7 @@ endforeach()
 # series, expected.json) there; io.vtk_readback then reads them with vtkXMLPolyDataReader
 # (Debian python3-vtk9, installed for the system interpreter, which a PATH python may lack).
 if(TARGET unit_test_io_vtk)
-  set(vtk_python ${Python3_EXECUTABLE})
-  execute_process(COMMAND ${vtk_python} -c "import vtkmodules.vtkIOXML" RESULT_VARIABLE vtk_missing
-                  OUTPUT_QUIET ERROR_QUIET)
-  if(vtk_missing AND EXISTS /usr/bin/python3)
-    set(vtk_python /usr/bin/python3)
-  endif()
+  set(vtk_python ${hmadem_python})
   set(vtk_sample_dir ${CMAKE_CURRENT_BINARY_DIR}/vtk-readback)
   add_test(NAME io.vtk_readback.write
            COMMAND unit_test_io_vtk --gtest_filter=VtkWriter.SampleReadsBackBitForBit)

@@ -35,10 +35,13 @@ TEST(BurgersShear, CreepUnderConstantNormalForceFollowsEq35) {
   const double dt = 1e-3, normal = 2.0, tangential = 0.4;  // N; 0.4 < tan φ · 2 = 1: no sliding
   test::BurgersDrive drive(law, dt, kSumRadii);
   drive.stepToNormalForce(normal);  // the contact forms at t = 0 with no shear
-  // The tangential force is applied from the next step on: creep from t0 = dt.
+  // The tangential force jumps from 0 (step 0) to its value (step 1). The centered scheme sees
+  // a jump between two samples as a ramp over that step, i.e. a step at its midpoint: creep time
+  // counts from t = dt/2. (Counting from t = 0 or dt shifts the curve by half a step: an error
+  // of K_m,s·Δt/(2 C_k,s) ≈ 0.3 % at the start here.)
   double worst = 0.0;
   for (int n = 1; n <= 20000; ++n) {  // 20 s: 100 Kelvin times and part of the viscous tail
-    const double t = static_cast<double>(n - 1) * dt;
+    const double t = (static_cast<double>(n) - 0.5) * dt;
     const double slip = drive.stepToShearForce(tangential, normal);
     ASSERT_NEAR(drive.history.normalForce, normal, 1e-9 * normal);
     ASSERT_NEAR(-drive.history.shearForce.dot(test::kTangent), tangential, 1e-9 * tangential);

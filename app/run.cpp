@@ -1,0 +1,30 @@
+// `hmadem run SCENARIO.toml -o DIR [--threads N] [--set key=value]... [--force]`
+
+#include "commands.hpp"
+#include "hmadem/protocol/run_scenario.hpp"
+
+namespace hmadem::app {
+
+void addRunCommand(CLI::App& root, CommandRunner& runner) {
+  auto options = std::make_shared<protocol::RunOptions>();
+  CLI::App* cmd = root.add_subcommand(
+      "run",
+      "Run a scenario file (TOML, lab units in the key names): generate particles in the mold, "
+      "settle them under gravity and compact them with the scenario's protocol. Writes curve.csv, "
+      "summary.json, snapshots/*.vtp (ParaView), specimen.csv and log.txt into the output folder.");
+  cmd->add_option("scenario", options->scenarioFile, "Scenario file (.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", options->outputDir,
+                  "Output folder (created; must be new or empty)")
+      ->required();
+  cmd->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--set", options->overrides,
+                  "Override a scenario key, e.g. --set mold.diameter_mm=100 (repeatable)");
+  cmd->add_flag("--force", options->force, "Replace the contents of an existing output folder");
+  cmd->callback(
+      [&runner, options] { runner = [options] { return protocol::runScenario(*options); }; });
+}
+
+}  // namespace hmadem::app

@@ -1,0 +1,105 @@
+#include "hmadem/protocol/run_scenario.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/core/units.hpp"
+#include "hmadem/io/summary_json.hpp"
+#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/protocol/settle_stage.hpp"
+
+namespace hmadem::protocol {
+namespace {
+
+nlohmann::json specimenJson(const MoldDefinition& mold, double height_m, VoidsRatios ratios) {
+  nlohmann::json j;
+  j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
+  if (mold.shape == MoldShape::Cylinder) {
+    j["diameter_mm"] = mold.diameter_mm;
+  } else {
+    j["length_mm"] = mold.length_mm;
+    j["width_mm"] = mold.width_mm;
+  }
+  j["bottom_mm"] = 0.0;
+  j["height_mm"] = units::toMm(height_m);
+  j["fine_to_coarse"] = ratios.fineToCoarse;
+  j["binder_to_coarse"] = ratios.binderToCoarse;
+  return j;
+}
+
+int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
+  const SceneDefinition definition = readSceneDefinition(reader);
+  const SettleDefinition settleDefinition = readSettle(reader);
+  reader.finish();  // every key checked before any work starts
+
+  RunOutput output(options.outputDir, options.force, {});
+  output.log().print("hmadem run {} (protocol settle, seed {}, {} threads)", options.scenarioFile,
+                     definition.seed, omp_get_max_threads());
+  Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  SpecimenFrame frame;
+  frame.area_m2 = definition.mold.crossSection_m2();
+  frame.bottomWall = 0;
+
+  const auto start = std::chrono::steady_clock::now();
+  io::RunSummary summary;
+  summary.protocol = "settle";
+  summary.particles = static_cast<std::int64_t>(sim.scene().particles.size());
+  nlohmann::json extra = nlohmann::json::object();
+  int code = 0;
+  SettleResult result;
+  try {
+    result = settle(sim, settleDefinition, frame, output);
+  } catch (const InstabilityError& e) {
+    output.log().print("error: run unstable: {}", e.what());
+    fmt::print(stderr, "hmadem: run unstable: {}\n", e.what());
+    extra["status"] = "unstable";
+    extra["error"] = e.what();
+    code = 1;
+  }
+  const Scene& scene = sim.scene();
+  output.snapshot(scene, 0.0, units::toMm(result.height_m));
+  output.writeSpecimen(scene);
+  output.progress().finish();
+
+  summary.steps = static_cast<std::int64_t>(scene.step);
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double volume = totalParticleVolume(scene.particles);
+  const double voids = airVoidsPct(volume, frame.area_m2, result.height_m, frame.ratios);
+  summary.final = {units::toMm(result.height_m), voids, 100.0 - voids, 0.0};
+  nlohmann::json json = io::toJson(summary);
+  json.update(extra);
+  if (!json.contains("status")) json["status"] = result.settled ? "settled" : "not_settled";
+  json["time_step_s"] = scene.dt;
+  json["simulated_time_s"] = scene.time;
+  json["threads"] = omp_get_max_threads();
+  json["seed"] = definition.seed;
+  json["settle"] = {{"settled", result.settled},
+                    {"time_s", result.time_s},
+                    {"kinetic_energy_ratio", result.kineticEnergyRatio},
+                    {"criterion", settleDefinition.kineticEnergyRatio}};
+  json["solid_fraction"] = 1.0 - voids / 100.0;
+  json["specimen"] = specimenJson(definition.mold, result.height_m, frame.ratios);
+  json["neighbour_builds"] = sim.neighborGrid().builds();
+  io::writeJsonFile(output.dir().file("summary.json"), json);
+  output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",
+                     summary.steps, summary.wall_seconds, units::toMm(result.height_m),
+                     1.0 - voids / 100.0);
+  return code;
+}
+
+}  // namespace
+
+int runScenario(const RunOptions& options) {
+  io::ScenarioReader reader = io::ScenarioReader::fromFile(options.scenarioFile, options.overrides);
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const std::string protocol = reader.choice("scenario.protocol", {"settle"});
+  reader.text("scenario.title", "");
+  if (protocol == "settle") return runSettle(reader, options);
+  return 2;
+}
+
+}  // namespace hmadem::protocol

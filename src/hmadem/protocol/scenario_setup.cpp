@@ -1,0 +1,154 @@
+#include "hmadem/protocol/scenario_setup.hpp"
+
+#include <algorithm>
+#include <random>
+
+#include "hmadem/core/units.hpp"
+#include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/mix/placement.hpp"
+#include "hmadem/motion/time_step.hpp"
+
+namespace hmadem::protocol {
+
+using io::IntRange;
+using io::Range;
+
+double MoldDefinition::crossSection_m2() const {
+  if (shape == MoldShape::Cylinder) {
+    const double r = 0.5 * diameter_mm * units::mm;
+    return kPi * r * r;
+  }
+  return length_mm * units::mm * width_mm * units::mm;
+}
+
+MoldDefinition readMold(io::ScenarioReader& reader) {
+  MoldDefinition mold;
+  mold.shape = reader.choice("mold.shape", {"cylinder", "box"}, "cylinder") == "cylinder"
+                   ? MoldShape::Cylinder
+                   : MoldShape::Box;
+  if (mold.shape == MoldShape::Cylinder) {
+    mold.diameter_mm = reader.number("mold.diameter_mm", Range::closed(10.0, 1000.0), 150.0);
+  } else {
+    mold.length_mm = reader.number("mold.length_mm", Range::closed(10.0, 2000.0), 305.0);
+    mold.width_mm = reader.number("mold.width_mm", Range::closed(10.0, 2000.0), 100.0);
+  }
+  mold.height_mm = reader.number("mold.height_mm", Range::closed(10.0, 5000.0), 300.0);
+  return mold;
+}
+
+ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinition& mold) {
+  ParticleDefinition p;
+  p.count = reader.integer("particles.count", IntRange::closed(1, 10'000'000));
+  p.diameterMin_mm = reader.number("particles.diameter_min_mm", Range::positive());
+  p.diameterMax_mm = reader.number("particles.diameter_max_mm", Range::atLeast(p.diameterMin_mm));
+  p.density_kg_m3 = reader.number("particles.density_kg_m3", Range::closed(100.0, 20000.0), 2650.0);
+  const double narrowest = mold.shape == MoldShape::Cylinder
+                               ? mold.diameter_mm
+                               : std::min(mold.length_mm, mold.width_mm);
+  if (p.diameterMax_mm >= narrowest) {
+    throw InputError(
+        reader.context("particles.diameter_max_mm",
+                       "< the mold's inner size (" + std::to_string(narrowest) + " mm)"),
+        "the mold is too small for the largest particle");
+  }
+  return p;
+}
+
+namespace {
+
+LinearLawParameters readLinear(io::ScenarioReader& reader, double friction) {
+  LinearLawParameters p;
+  p.normalStiffness_N_per_m = reader.number("contact.normal_stiffness_N_per_m", Range::positive(),
+                                            p.normalStiffness_N_per_m);
+  p.tangentialStiffnessRatio = reader.number("contact.tangential_stiffness_ratio",
+                                             Range::closed(0.0, 10.0), p.tangentialStiffnessRatio);
+  p.restitution = reader.number("contact.restitution", Range::openClosed(0.0, 1.0), p.restitution);
+  p.friction = friction;
+  return p;
+}
+
+}  // namespace
+
+void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw) {
+  reader.choice("contact.law", {"linear"}, "linear");
+  const double friction = reader.number("contact.friction", Range::closed(0.0, 10.0), 0.5);
+  const double wallFriction =
+      reader.number("contact.wall_friction", Range::closed(0.0, 10.0), friction);
+  particleLaw = LinearLaw(readLinear(reader, friction));
+  wallLaw = LinearLaw(readLinear(reader, wallFriction));
+}
+
+EngineSettings readEngine(io::ScenarioReader& reader) {
+  EngineSettings e;
+  e.timeStep_s = reader.number("engine.time_step_s", Range::closed(0.0, 1e-2), 0.0);
+  e.timeStepSafety = reader.number("engine.time_step_safety", Range::openClosed(0.0, 1.0), 0.2);
+  e.localDamping = reader.number("engine.local_damping", Range::closedOpen(0.0, 1.0), 0.3);
+  e.gravity_m_s2 = reader.number("engine.gravity_m_s2", Range::closed(0.0, 1000.0), 9.81);
+  e.inertialMassScale = reader.number("engine.inertial_mass_scale", Range::closed(1.0, 1e12), 1.0);
+  e.skin_mm = reader.number("engine.skin_mm", Range::closed(0.0, 100.0), 0.0);
+  return e;
+}
+
+SceneDefinition readSceneDefinition(io::ScenarioReader& reader) {
+  SceneDefinition d;
+  d.seed = static_cast<std::uint64_t>(reader.integer("scenario.seed", IntRange::nonNegative(), 1));
+  d.mold = readMold(reader);
+  d.particles = readParticles(reader, d.mold);
+  readContactLaws(reader, d.particleLaw, d.wallLaw);
+  d.engine = readEngine(reader);
+  return d;
+}
+
+Scene buildScene(const SceneDefinition& definition) {
+  const MoldDefinition& mold = definition.mold;
+  const ParticleDefinition& pd = definition.particles;
+
+  // Diameters uniform in [min, max], drawn from the seed (a separate stream from placement).
+  std::mt19937_64 sizes(definition.seed * 0x9E3779B97F4A7C15ull + 1);
+  std::uniform_real_distribution<double> diameter(pd.diameterMin_mm, pd.diameterMax_mm);
+  std::vector<double> radii(static_cast<std::size_t>(pd.count));
+  for (double& r : radii) r = 0.5 * diameter(sizes) * units::mm;
+
+  mix::PlacementRegion region;
+  region.shape =
+      mold.shape == MoldShape::Cylinder ? mix::RegionShape::Cylinder : mix::RegionShape::Box;
+  region.radius_m = 0.5 * mold.diameter_mm * units::mm;
+  region.lengthX_m = mold.length_mm * units::mm;
+  region.widthY_m = mold.width_mm * units::mm;
+  region.bottom_m = 0.0;
+  region.height_m = mold.height_mm * units::mm;
+  region.growUpward = true;
+  const mix::PlacementResult placed = mix::placeSpheres(radii, region, definition.seed);
+
+  Scene scene;
+  scene.particles.reserve(radii.size());
+  for (std::size_t p = 0; p < radii.size(); ++p) {
+    scene.particles.addSphere(placed.centres[p], radii[p], pd.density_kg_m3);
+  }
+  // The mold wall reaches above the generated column so nothing leaves it while settling.
+  const double wallHeight = std::max(mold.height_mm * units::mm, placed.top_m * 1.05);
+  if (mold.shape == MoldShape::Cylinder) {
+    scene.walls.push_back(makePlane(Vec3::Zero(), Vec3::UnitZ(), "bottom"));
+    scene.walls.push_back(makeCylinderMold(region.radius_m, wallHeight, Vec3::Zero(), "mold"));
+  } else {
+    scene.walls.push_back(
+        makeBox(region.lengthX_m, region.widthY_m, wallHeight, Vec3::Zero(), "mold"));
+  }
+  scene.particleLaw = definition.particleLaw;
+  scene.wallLaw = definition.wallLaw;
+  scene.gravity = Vec3(0.0, 0.0, -definition.engine.gravity_m_s2);
+  scene.localDamping = definition.engine.localDamping;
+  scene.inertialMassScale = definition.engine.inertialMassScale;
+  scene.dt = definition.engine.timeStep_s > 0.0
+                 ? definition.engine.timeStep_s
+                 : criticalTimeStep(scene, definition.engine.timeStepSafety);
+  return scene;
+}
+
+VerletGridSettings neighbourSettings(const EngineSettings& engine) {
+  VerletGridSettings s;
+  s.skin_m = engine.skin_mm * units::mm;
+  return s;
+}
+
+}  // namespace hmadem::protocol

@@ -1,0 +1,64 @@
+#pragma once
+// The parts every scenario shares: mold, particles, contact law and engine settings, read from
+// the scenario file into plain definitions (lab units at the edge, SI inside), then turned into a
+// Scene with particles generated without overlap in a tall mold.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hmadem/contact/contact_model.hpp"
+#include "hmadem/core/scene.hpp"
+#include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/neighbor/verlet_grid.hpp"
+
+namespace hmadem::protocol {
+
+enum class MoldShape { Cylinder, Box };
+
+struct MoldDefinition {
+  MoldShape shape = MoldShape::Cylinder;
+  double diameter_mm = 150.0;  // cylinder inner diameter
+  double length_mm = 305.0;    // box inner size along x
+  double width_mm = 100.0;     // box inner size along y
+  double height_mm = 300.0;    // height of the mold wall; particles are generated inside it
+  double crossSection_m2() const;
+};
+
+struct ParticleDefinition {
+  std::int64_t count = 1000;
+  double diameterMin_mm = 4.75;
+  double diameterMax_mm = 12.5;  // diameters uniform in [min, max]
+  double density_kg_m3 = 2650.0;
+};
+
+struct EngineSettings {
+  double timeStep_s = 0.0;  // 0: automatic (criticalTimeStep)
+  double timeStepSafety = 0.2;
+  double localDamping = 0.3;
+  double gravity_m_s2 = 9.81;
+  double inertialMassScale = 1.0;
+  double skin_mm = 0.0;  // 0: automatic
+};
+
+struct SceneDefinition {
+  std::uint64_t seed = 1;
+  MoldDefinition mold;
+  ParticleDefinition particles;
+  ContactModel particleLaw;
+  ContactModel wallLaw;
+  EngineSettings engine;
+};
+
+MoldDefinition readMold(io::ScenarioReader& reader);
+ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinition& mold);
+// Reads [contact]: the law for particle pairs and for particle–wall contacts.
+void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw);
+EngineSettings readEngine(io::ScenarioReader& reader);
+SceneDefinition readSceneDefinition(io::ScenarioReader& reader);
+
+// Sizes sampled with the seed, placed without overlap in the mold, mold walls added, time step set.
+Scene buildScene(const SceneDefinition& definition);
+VerletGridSettings neighbourSettings(const EngineSettings& engine);
+
+}  // namespace hmadem::protocol

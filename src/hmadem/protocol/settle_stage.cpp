@@ -1,0 +1,119 @@
+#include "hmadem/protocol/settle_stage.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "hmadem/core/units.hpp"
+
+namespace hmadem::protocol {
+
+using io::Range;
+
+SettleDefinition readSettle(io::ScenarioReader& reader) {
+  SettleDefinition d;
+  d.maxTime_s = reader.number("settle.max_time_s", Range::positive(), d.maxTime_s);
+  d.minTime_s = reader.number("settle.min_time_s", Range::closed(0.0, d.maxTime_s), d.minTime_s);
+  d.kineticEnergyRatio =
+      reader.number("settle.kinetic_energy_ratio", Range::open(0.0, 1.0), d.kineticEnergyRatio);
+  d.recordInterval_s =
+      reader.number("output.record_interval_s", Range::positive(), d.recordInterval_s);
+  d.snapshotInterval_s =
+      reader.number("output.snapshot_interval_s", Range::nonNegative(), d.snapshotInterval_s);
+  return d;
+}
+
+namespace {
+
+double referenceEnergy(const Scene& scene) {
+  const Particles& p = scene.particles;
+  double mass = 0.0, diameter = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mass += p.mass[i];
+    diameter += 2.0 * p.radius[i];
+  }
+  const double n = static_cast<double>(p.size());
+  const double g = std::max(scene.gravity.norm(), 1e-12);
+  return n * (mass / n) * g * (diameter / n);
+}
+
+}  // namespace
+
+SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
+                    RunOutput& output) {
+  const Scene& scene = sim.scene();
+  const double eRef = referenceEnergy(scene);
+  const auto recordEvery = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(definition.recordInterval_s / scene.dt)));
+  const auto snapshotEvery =
+      definition.snapshotInterval_s > 0.0
+          ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(
+                                           std::llround(definition.snapshotInterval_s / scene.dt)))
+          : 0;
+  const double startTime = scene.time;
+  const std::uint64_t startStep = scene.step;
+  const auto wallStart = std::chrono::steady_clock::now();
+  const double volume = totalParticleVolume(scene.particles);
+
+  SettleResult result;
+  output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));
+  output.log().print(
+      "settle: {} particles, dt = {:.4g} s, E_ref = {:.4g} J, criterion KE < {:.3g} E_ref",
+      scene.particles.size(), scene.dt, eRef, definition.kineticEnergyRatio);
+  while (true) {
+    sim.step();
+    const std::uint64_t done = scene.step - startStep;
+    const double elapsed = scene.time - startTime;
+    const bool last = elapsed >= definition.maxTime_s;
+    if (done % recordEvery != 0 && !last) {
+      if (snapshotEvery != 0 && done % snapshotEvery == 0) {
+        output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));
+      }
+      continue;
+    }
+    sim.checkFinite();
+    const double ke = sim.kineticEnergy();
+    const double height = packingTop(scene.particles, frame.bottom_m);
+    const double voids = airVoidsPct(volume, frame.area_m2, height, frame.ratios);
+    const double pressure = -scene.walls[frame.bottomWall].force.z() / frame.area_m2;
+    output.record({scene.time,
+                   static_cast<double>(scene.step),
+                   0.0,
+                   units::toMm(height),
+                   voids,
+                   100.0 - voids,
+                   units::toKPa(pressure),
+                   ke,
+                   {}});
+    const double wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    io::ProgressState state;
+    state.stage = "settle";
+    state.fraction = std::min(1.0, elapsed / definition.maxTime_s);
+    state.height_mm = units::toMm(height);
+    state.air_voids_pct = voids;
+    state.steps = static_cast<std::int64_t>(scene.step);
+    state.steps_per_second = wallSeconds > 0.0 ? static_cast<double>(done) / wallSeconds : 0.0;
+    output.progress().update(state);
+
+    result.kineticEnergyRatio = ke / eRef;
+    result.height_m = height;
+    result.time_s = elapsed;
+    if (elapsed >= definition.minTime_s &&
+        result.kineticEnergyRatio < definition.kineticEnergyRatio) {
+      result.settled = true;
+      break;
+    }
+    if (last) break;
+  }
+  if (result.settled) {
+    output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
+                       result.kineticEnergyRatio);
+  } else {
+    output.log().print(
+        "warning: settle did not reach KE/E_ref < {:.3g} within {:.4g} s (now {:.3g})",
+        definition.kineticEnergyRatio, definition.maxTime_s, result.kineticEnergyRatio);
+  }
+  return result;
+}
+
+}  // namespace hmadem::protocol

@@ -1,0 +1,41 @@
+#pragma once
+// Settling under gravity until the packing is at rest. The criterion: the kinetic energy has
+// fallen below `kineticEnergyRatio` × E_ref, where E_ref = N·m̄·g·d̄ is the energy that lifts every
+// particle by one mean diameter (a scale-free measure of "nothing moves any more"), after at
+// least `minTime_s`. A run that reaches `maxTime_s` first stops with a warning in log.txt.
+
+#include "hmadem/core/simulation.hpp"
+#include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/protocol/specimen_state.hpp"
+
+namespace hmadem::protocol {
+
+struct SettleDefinition {
+  double maxTime_s = 3.0;
+  double minTime_s = 0.1;
+  double kineticEnergyRatio = 1e-6;
+  double recordInterval_s = 0.01;
+  double snapshotInterval_s = 0.0;  // 0: a snapshot at the start and at the end only
+};
+
+SettleDefinition readSettle(io::ScenarioReader& reader);
+
+struct SettleResult {
+  bool settled = false;
+  double time_s = 0.0;
+  double kineticEnergyRatio = 0.0;  // KE / E_ref at the end
+  double height_m = 0.0;
+};
+
+struct SpecimenFrame {
+  double area_m2 = 0.0;
+  double bottom_m = 0.0;
+  VoidsRatios ratios;
+  std::size_t bottomWall = 0;  // the wall whose vertical load is reported as pressure
+};
+
+SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
+                    RunOutput& output);
+
+}  // namespace hmadem::protocol

@@ -1,0 +1,142 @@
+"""`hmadem run` on a small settling scenario: the output contract of DESIGN.md, VTK files read
+back by VTK's own reader, --set overrides, and every kind of scenario error (exit code 2, message
+naming the file, key and expected range, nothing written)."""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+hmadem, source = sys.argv[1], sys.argv[2]
+failures = []
+checks = [0]
+
+
+def check(condition, what):
+    checks[0] += 1
+    if not condition:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+SCENARIO = """
+[scenario]
+protocol = "settle"
+seed = 3
+[mold]
+diameter_mm = 80.0
+height_mm = 200.0
+[particles]
+count = 300
+diameter_min_mm = 6.0
+diameter_max_mm = 10.0
+[contact]
+normal_stiffness_N_per_m = 2.0e4
+[settle]
+max_time_s = 0.4
+min_time_s = 0.1
+kinetic_energy_ratio = 1e-6
+[output]
+record_interval_s = 0.02
+snapshot_interval_s = 0.2
+"""
+
+
+def write(name, text):
+    with open(name, "w") as f:
+        f.write(text)
+    return name
+
+
+def run(*args):
+    return subprocess.run([hmadem, *args], capture_output=True, text=True, timeout=600)
+
+
+scenario = write("settle.toml", SCENARIO)
+subprocess.run(["rm", "-rf", "out", "bad"])
+r = run("run", scenario, "-o", "out", "--threads", "2", "--set", "scenario.seed=4")
+check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr})")
+
+# Output contract.
+for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv"]:
+    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
+with open("out/curve.csv") as f:
+    rows = list(csv.DictReader(f))
+for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
+               "kinetic_energy_J"]:
+    check(column in rows[0], f"curve.csv has {column}")
+check(len(rows) >= 5, "curve.csv has rows")
+times = [float(row["time_s"]) for row in rows]
+check(times == sorted(times), "curve.csv time increases")
+heights = [float(row["height_mm"]) for row in rows]
+check(heights[-1] < heights[0], "the column settles (height falls)")
+summary = json.load(open("out/summary.json"))
+for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
+            "specimen"]:
+    check(key in summary, f"summary.json has {key}")
+for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
+    check(key in summary.get("final", {}), f"summary.final has {key}")
+check(summary.get("protocol") == "settle", "protocol is settle")
+check(summary.get("particles") == 300, "300 particles")
+check(summary.get("seed") == 4, "--set scenario.seed=4 applied")
+solid = summary.get("solid_fraction", 0)
+check(0.35 < solid < 0.66, f"solid fraction plausible ({solid})")
+with open("out/specimen.csv") as f:
+    specimen = list(csv.DictReader(f))
+check(list(specimen[0].keys()) == ["x_mm", "y_mm", "z_mm", "radius_mm", "body"], "specimen.csv columns")
+check(len(specimen) == 300, "specimen.csv has every particle")
+check(all(float(p["z_mm"]) > 0 for p in specimen), "no particle below the bottom")
+check(all((float(p["x_mm"]) ** 2 + float(p["y_mm"]) ** 2) ** 0.5 < 40.0 for p in specimen),
+      "no particle outside the mold")
+
+# VTK's own reader opens the snapshots.
+try:
+    import vtk  # python3-vtk9
+    with open("out/snapshots/index.csv") as f:
+        index = list(csv.DictReader(f))
+    check(len(index) >= 2, "several snapshots")
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join("out/snapshots", index[-1]["vtp"]))
+    reader.Update()
+    poly = reader.GetOutput()
+    check(poly.GetNumberOfPoints() == 300, "vtp has 300 points")
+    names = [poly.GetPointData().GetArrayName(i) for i in range(poly.GetPointData().GetNumberOfArrays())]
+    for name in ["radius", "velocity", "body"]:
+        check(name in names, f"vtp has array {name}")
+    radius = poly.GetPointData().GetArray("radius")
+    check(abs(radius.GetValue(0) * 1000 - float(specimen[0]["radius_mm"])) < 1e-6, "radius agrees (m vs mm)")
+except ImportError:
+    check(False, "python3-vtk9 is installed (scripts/setup)")
+
+# Nothing is overwritten without --force.
+r = run("run", scenario, "-o", "out")
+check(r.returncode == 2 and "--force" in r.stderr, f"existing folder refused ({r.returncode}: {r.stderr})")
+
+# Scenario errors: exit 2, message names the key (and line), nothing written.
+cases = [
+    (SCENARIO.replace("diameter_mm = 80.0", "diamter_mm = 80.0"), ["diamter_mm", "diameter_mm", ":6"]),
+    (SCENARIO.replace("count = 300", "count = -5"), ["particles.count", "[1, 10000000]"]),
+    (SCENARIO.replace("count = 300", 'count = "many"'), ["particles.count"]),
+    (SCENARIO.replace("diameter_min_mm = 6.0\n", ""), ["particles.diameter_min_mm", "missing"]),
+    (SCENARIO.replace("diameter_max_mm = 10.0", "diameter_max_mm = 90.0"), ["diameter_max_mm", "mold"]),
+    (SCENARIO.replace('protocol = "settle"', 'protocol = "setle"'), ["scenario.protocol", "settle"]),
+    (SCENARIO.replace("[contact]", "[contact]\nrestitution = 1.5"), ["contact.restitution", "(0, 1]"]),
+    (SCENARIO.replace("max_time_s = 0.4", "max_time_s = 0"), ["settle.max_time_s", "> 0"]),
+]
+for k, (text, words) in enumerate(cases):
+    name = write(f"bad{k}.toml", text)
+    r = run("run", name, "-o", f"bad{k}")
+    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode})")
+    for word in words:
+        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()}")
+    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+r = run("run", scenario, "-o", "bad-set", "--set", "mold.diameter_mm=-3")
+check(r.returncode == 2 and "mold.diameter_mm" in r.stderr and "--set" in r.stderr,
+      f"bad --set rejected: {r.stderr.strip()}")
+r = run("run", "missing.toml", "-o", "x")
+check(r.returncode == 2, "missing scenario file: exit 2")
+r = run("run", "--help")
+check(r.returncode == 0 and "--set" in r.stdout and "--threads" in r.stdout, "run --help explains options")
+
+print(f"run_settle: {checks[0] - len(failures)} of {checks[0]} checks passed")
+sys.exit(1 if failures else 0)
