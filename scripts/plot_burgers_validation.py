@@ -84,17 +84,20 @@ def main():
     # 1. Relaxation, fig. 2.8.
     rows, s = verify(hmadem, a.work, "relaxation", "relaxation", DOCUMENT)
     table.append(("relaxation, fig. 2.7 case", "max relative error of force", f"{s['max_relative_error']:.2e}"))
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, (ax, axe) = plt.subplots(2, 1, figsize=(6, 5.5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     t = [r[0] for r in rows]
     ax.plot(t, [r[2] / 1e3 for r in rows], "k-", lw=1.5, label="analytic, eq. 2.41")
     pts = thin(rows, 40)
     ax.plot([r[0] for r in pts], [r[1] / 1e3 for r in pts], "o", mfc="none", color="tab:red",
             label="hmadem, two particles through the engine")
-    ax.set_xlabel("time (s)")
     ax.set_ylabel("contact force (kN)")
     ax.set_title(f"Relaxation at overlap {s['overlap_m']:g} m (K = 1.2e8 N/m, C = 3e8 N·s/m)")
     ax.legend()
     ax.grid(alpha=0.3)
+    axe.semilogy(t[1:], [abs(r[1] - r[2]) / r[2] for r in rows[1:]], "-", color="tab:red", lw=1)
+    axe.set_xlabel("time (s)")
+    axe.set_ylabel("relative error")
+    axe.grid(alpha=0.3, which="both")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "burgers_relaxation.png"), dpi=120)
     plt.close(fig)
@@ -109,7 +112,9 @@ def main():
                          params, *extra)
         table.append((f"creep, {label}", "max relative error of overlap", f"{s['max_relative_error']:.2e}"))
         ax.plot([r[0] for r in rows], [r[2] * 1e6 for r in rows], "k-", lw=1.5, label="analytic, eq. 3.5")
-        pts = thin(rows, 40)
+        # Markers evenly in time, plus denser ones over the fast Kelvin rise at the start.
+        early = [r for r in rows if r[0] <= 10 * params["Ck"] / params["Kk"]]
+        pts = sorted(set(thin(rows, 40) + thin(early, 15)))
         ax.plot([r[0] for r in pts], [r[1] * 1e6 for r in pts], "o", mfc="none", color="tab:blue",
                 label="hmadem")
         ax.set_xlabel("time (s)")
@@ -127,11 +132,11 @@ def main():
         _, s = verify(hmadem, a.work, f"sine-{f:g}", "sinusoid", SUPERPAVE, "--amplitude", 0.01, "--frequency", f,
                       "--radius", 1.18e-3)
         sim.append(s)
-        table.append((f"sinusoid {f:g} Hz", "|E*| sim / analytic (N/m); phase sim / analytic (°)",
+        table.append((f"sinusoid {f:g} Hz", "E* sim / analytic (N/m); phase sim / analytic (°)",
                       f"{s['stiffness_modulus_simulated']:.1f} / {s['stiffness_modulus_analytic']:.1f}; "
                       f"{s['phase_deg_simulated']:.3f} / {s['phase_deg_analytic']:.3f}"))
     fine = [10 ** (k / 20) for k in range(-45, 30)]
-    fig, ax1 = plt.subplots(figsize=(6.5, 4))
+    fig, ax1 = plt.subplots(figsize=(6.5, 4.4))
     ax2 = ax1.twinx()
     ax1.loglog(fine, [dynamic(SUPERPAVE, f)[0] for f in fine], "k-", label="|E*|, eq. 3.16")
     ax1.loglog(FREQUENCIES, [s["stiffness_modulus_simulated"] for s in sim], "o", mfc="none", color="tab:red",
@@ -145,9 +150,9 @@ def main():
     ax1.set_title("Superpave 150 °C mastic, two 2.36 mm aggregates")
     h1, l1 = ax1.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()
-    ax1.legend(h1 + h2, l1 + l2, loc="center right", fontsize=8)
+    fig.legend(h1 + h2, l1 + l2, loc="lower center", ncol=4, fontsize=8)
     ax1.grid(alpha=0.3, which="both")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(os.path.join(a.out, "burgers_dynamic_modulus.png"), dpi=120)
     plt.close(fig)
 

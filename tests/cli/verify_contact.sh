@@ -6,6 +6,7 @@ set -euo pipefail
 hmadem=$1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 doc=(--Km 1.2e8 --Cm 3e8 --Kk 1.2e8 --Ck 3e8)
+rm -rf relax sine creep bad1 bad2 bad3 bad4 bad5 err.txt  # the scratch folder outlives a run
 
 "$hmadem" verify-contact --test relaxation "${doc[@]}" -o relax >/dev/null
 [ -f relax/verify.csv ] || fail "no verify.csv"

@@ -50,6 +50,7 @@ TEST(BurgersShear, CreepUnderConstantNormalForceFollowsEq35) {
     worst = std::max(worst, std::abs(slip - analytic) / analytic);
   }
   EXPECT_LT(worst, 0.005);  // issue 3: within 0.5 % of eq. 3.5
+  EXPECT_LT(worst, 1e-4);   // second order at Δt = τ_k/190 once the step is placed right
 }
 
 TEST(BurgersShear, FrictionCapHoldsAndSlidingKelvinStateIsThatOfTheCappedForce) {
@@ -91,7 +92,7 @@ TEST(BurgersShear, FrictionCapHoldsAndSlidingKelvinStateIsThatOfTheCappedForce) 
   const double expected = cap / shear.kelvinStiffness +
                           (kelvinAtStart - cap / shear.kelvinStiffness) * std::exp(-elapsed / tau);
   // 1e-9: the trapezoidal Kelvin update converges exactly to cap/K_k. Advancing u_k with the
-  // uncapped force, as appendix A2 does, would be off by K_s·v·Δt/cap ≈ 0.3 % here.
+  // uncapped force, as appendix A2 does, is off by 0.15 % here (measured).
   EXPECT_NEAR(run.history.shearKelvin.dot(test::kTangent), expected, 1e-9 * expected);
 
   // Reversing the motion unloads elastically at once: no excess force was stored.
