@@ -42,6 +42,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = 0;
+  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
 
   const auto start = std::chrono::steady_clock::now();
   io::RunSummary summary;
@@ -83,6 +84,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
                     {"criterion", settleDefinition.kineticEnergyRatio}};
   json["solid_fraction"] = 1.0 - voids / 100.0;
   json["specimen"] = specimenJson(definition.mold, result.height_m, frame.ratios);
+  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",

@@ -1,11 +1,15 @@
 #include "hmadem/protocol/scenario_setup.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <random>
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/mix/mix_file.hpp"
 #include "hmadem/mix/placement.hpp"
+#include "hmadem/mix/specimen.hpp"
+#include "hmadem/mix/volumetrics.hpp"
 #include "hmadem/motion/time_step.hpp"
 
 namespace hmadem::protocol {
@@ -54,6 +58,50 @@ ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinitio
   return p;
 }
 
+ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefinition& mold,
+                                    MixRatios& ratios) {
+  const std::string file = reader.text("mix.file");
+  const std::filesystem::path resolved =
+      std::filesystem::path(reader.file()).parent_path() / std::filesystem::path(file);
+  if (!std::filesystem::exists(resolved)) {
+    throw InputError(reader.context("mix.file", "a mix file (path relative to the scenario)"),
+                     "no such file: " + resolved.string());
+  }
+  const mix::Mix mixFile = mix::readMixFile(resolved.string());
+  if (!mixFile.specimen) {
+    throw InputError(reader.context("mix.file", "a mix file with a [specimen] table"),
+                     resolved.string() + " says nothing about the specimen (mass_g or height_mm)");
+  }
+  mix::SpecimenTarget target = *mixFile.specimen;
+  target.shape =
+      mold.shape == MoldShape::Cylinder ? mix::SpecimenShape::Cylinder : mix::SpecimenShape::Box;
+  target.diameter_m = mold.diameter_mm * units::mm;
+  target.length_m = mold.length_mm * units::mm;
+  target.width_m = mold.width_mm * units::mm;
+  const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
+  const mix::VolumeRatios volume = mix::volumeRatios(mixFile.design);
+  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string()};
+
+  ParticleDefinition p;
+  p.diameters_m = particles.diameters_m;
+  p.count = static_cast<std::int64_t>(p.diameters_m.size());
+  p.density_kg_m3 = mixFile.design.particleDensity_kg_m3;
+  if (p.diameters_m.empty()) {
+    throw InputError(reader.context("mix.file", "a gradation with aggregate above the cut-off"),
+                     "the mix gives no particles above its cut-off sieve");
+  }
+  p.diameterMax_mm = p.diameters_m.front() / units::mm;
+  p.diameterMin_mm = p.diameters_m.back() / units::mm;
+  const double narrowest = mold.shape == MoldShape::Cylinder
+                               ? mold.diameter_mm
+                               : std::min(mold.length_mm, mold.width_mm);
+  if (p.diameterMax_mm >= narrowest) {
+    throw InputError(reader.context("mold.diameter_mm", "> the largest particle"),
+                     "the mold is too small for the largest particle of the mix");
+  }
+  return p;
+}
+
 namespace {
 
 LinearLawParameters readLinear(io::ScenarioReader& reader, double friction) {
@@ -93,7 +141,8 @@ SceneDefinition readSceneDefinition(io::ScenarioReader& reader) {
   SceneDefinition d;
   d.seed = static_cast<std::uint64_t>(reader.integer("scenario.seed", IntRange::nonNegative(), 1));
   d.mold = readMold(reader);
-  d.particles = readParticles(reader, d.mold);
+  d.particles = reader.has("mix.file") ? readMixParticles(reader, d.mold, d.mix)
+                                       : readParticles(reader, d.mold);
   readContactLaws(reader, d.particleLaw, d.wallLaw);
   d.engine = readEngine(reader);
   return d;
@@ -107,7 +156,9 @@ Scene buildScene(const SceneDefinition& definition) {
   std::mt19937_64 sizes(definition.seed * 0x9E3779B97F4A7C15ull + 1);
   std::uniform_real_distribution<double> diameter(pd.diameterMin_mm, pd.diameterMax_mm);
   std::vector<double> radii(static_cast<std::size_t>(pd.count));
-  for (double& r : radii) r = 0.5 * diameter(sizes) * units::mm;
+  for (std::size_t p = 0; p < radii.size(); ++p) {
+    radii[p] = pd.diameters_m.empty() ? 0.5 * diameter(sizes) * units::mm : 0.5 * pd.diameters_m[p];
+  }
 
   mix::PlacementRegion region;
   region.shape =

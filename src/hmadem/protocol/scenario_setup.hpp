@@ -26,6 +26,9 @@ struct MoldDefinition {
 };
 
 struct ParticleDefinition {
+  // From a mix ([mix] file = "..."): the specimen's coarse-aggregate particles, largest first.
+  // Otherwise `count` diameters uniform in [diameterMin_mm, diameterMax_mm].
+  std::vector<double> diameters_m;
   std::int64_t count = 1000;
   double diameterMin_mm = 4.75;
   double diameterMax_mm = 12.5;  // diameters uniform in [min, max]
@@ -41,8 +44,17 @@ struct EngineSettings {
   double skin_mm = 0.0;  // 0: automatic
 };
 
+// Volume ratios of fine aggregate and binder to the simulated coarse aggregate (eq. 4-1); zero
+// without a mix, so that air voids are 1 − solid fraction.
+struct MixRatios {
+  double fineToCoarse = 0.0;
+  double binderToCoarse = 0.0;
+  std::string mixFile;  // empty without a mix
+};
+
 struct SceneDefinition {
   std::uint64_t seed = 1;
+  MixRatios mix;
   MoldDefinition mold;
   ParticleDefinition particles;
   ContactModel particleLaw;
@@ -52,6 +64,10 @@ struct SceneDefinition {
 
 MoldDefinition readMold(io::ScenarioReader& reader);
 ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinition& mold);
+// Reads [mix] file = "..." (relative to the scenario file): the specimen's particles from the
+// gradation and the eq. 4-1 ratios. The scenario's [mold] sets the specimen's cross-section.
+ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefinition& mold,
+                                    MixRatios& ratios);
 // Reads [contact]: the law for particle pairs and for particle–wall contacts.
 void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw);
 EngineSettings readEngine(io::ScenarioReader& reader);
