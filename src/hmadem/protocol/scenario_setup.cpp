@@ -115,10 +115,33 @@ LinearLawParameters readLinear(io::ScenarioReader& reader, double friction) {
   return p;
 }
 
+// [contact.burgers]: the continuum Burgers parameters of the mastic (fit-burgers writes this
+// table), scaled per contact by R_a + R_b (chapter 2 of the founding document).
+BurgersLawParameters readBurgers(io::ScenarioReader& reader, const std::string& frictionKey) {
+  BurgersLawParameters p;
+  p.E1_MPa = reader.number("contact.burgers.E1_MPa", Range::positive(), p.E1_MPa);
+  p.eta1_MPa_s = reader.number("contact.burgers.eta1_MPa_s", Range::positive(), p.eta1_MPa_s);
+  p.E2_MPa = reader.number("contact.burgers.E2_MPa", Range::positive(), p.E2_MPa);
+  p.eta2_MPa_s = reader.number("contact.burgers.eta2_MPa_s", Range::positive(), p.eta2_MPa_s);
+  p.poisson = reader.number("contact.burgers.poisson", Range::open(-1.0, 0.5), p.poisson);
+  p.friction_angle_deg =
+      reader.number(frictionKey, Range::closedOpen(0.0, 90.0), p.friction_angle_deg);
+  return p;
+}
+
 }  // namespace
 
 void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw) {
-  reader.choice("contact.law", {"linear"}, "linear");
+  const std::string law = reader.choice("contact.law", {"linear", "burgers"}, "linear");
+  if (law == "burgers") {
+    const BurgersLawParameters p = readBurgers(reader, "contact.burgers.friction_angle_deg");
+    BurgersLawParameters wall = p;
+    wall.friction_angle_deg = reader.number("contact.burgers.wall_friction_angle_deg",
+                                            Range::closedOpen(0.0, 90.0), p.friction_angle_deg);
+    particleLaw = BurgersLaw(p);
+    wallLaw = BurgersLaw(wall);
+    return;
+  }
   const double friction = reader.number("contact.friction", Range::closed(0.0, 10.0), 0.5);
   const double wallFriction =
       reader.number("contact.wall_friction", Range::closed(0.0, 10.0), friction);
