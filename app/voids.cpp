@@ -304,6 +304,11 @@ ExitCode runVoids(const VoidsOptions& o) {
                      "give one specimen source");
   }
   VoidsInput in = o.runDir.empty() ? fromFlags(o) : fromRunDir(o);
+  if (!o.runDir.empty() && (o.hasDiameter || o.hasWidth || o.hasLength)) {
+    throw InputError({"", o.hasDiameter ? "--diameter-mm" : "--width-mm", std::nullopt,
+                      "the mold from RUN_DIR/summary.json"},
+                     "a run folder's mold cannot be changed");
+  }
   if (!o.runDir.empty()) {
     if (!o.outputDir.empty()) in.outputDir = o.outputDir;
     if (o.hasBottom) in.bounds.bottom_m = o.bottom_mm * kMm;
