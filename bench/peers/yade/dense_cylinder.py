@@ -96,8 +96,13 @@ for _ in range(20):
     O.run(1000, True)
 print("settled at step %d, KE/N = %.3g J" % (O.iter, translational_ke() / N))
 
-# (3) compression by a top plate, starting 5 mm above the highest sphere
+# (3) compression by a top plate, starting 5 mm above the highest sphere but no higher than the
+# top of a bed at solid fraction 0.5 (a sphere still bouncing high above the bed would otherwise
+# leave the plate pushing air for a long time).
+V_SOLID = sum(4.0 / 3.0 * math.pi * r**3 for _, r in spheres)
 z_top = max(O.bodies[i].state.pos[2] + O.bodies[i].shape.radius for i in sphere_ids) + 0.005
+print("highest sphere top + 5 mm: %.4f m" % z_top)
+z_top = min(z_top, V_SOLID / (0.5 * math.pi * R**2))
 plate = O.bodies[O.bodies.append(utils.wall(z_top, axis=2, sense=-1, material=mat))]
 plate.state.vel = (0, 0, -V_PLATE)
 force = 0.0
@@ -117,8 +122,7 @@ wall_s = time.time() - t0
 
 ids = set(sphere_ids)
 pairs = sum(1 for i in O.interactions if i.isReal and i.id1 in ids and i.id2 in ids)
-v_solid = sum(4.0 / 3.0 * math.pi * r**3 for _, r in spheres)
-phi = v_solid / (math.pi * R**2 * plate.state.pos[2])
+phi = V_SOLID / (math.pi * R**2 * plate.state.pos[2])
 print(
     "DENSE N=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g plate_z_m=%.4f plate_force_N=%.1f "
     "solid_fraction=%.4f contacts_per_particle=%.3f"
