@@ -37,6 +37,7 @@
 // overlap = u(t), shearForce = −s(t) (force on i), shearKelvin = u_k,s(t), flags (sliding, cut).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "hmadem/contact/contact_geometry.hpp"
@@ -116,7 +117,8 @@ class BurgersLaw {
   double invTwoCkNormal_ = 0.0;  // 1/(2 C_k)
   double kmNormal_ = 0.0;        // K_m, for eq. 2.40
   double shearFactor_ = 0.0;     // 2(1 + ν): shear compliances are normal ones times this
-  double friction_ = 0.0;        // tan φ
+  double invShearFactor_ = 0.0;
+  double friction_ = 0.0;  // tan φ
 };
 
 // Critical time step of a point mass m on one Burgers element, integrated as the engine does
@@ -130,5 +132,84 @@ class BurgersLaw {
 // test_contact_burgers_stability checks both against the spectral radius of the step and a
 // direct integration.
 double burgersCriticalTimeStep(const BurgersElement& element, double mass);
+
+// The per-contact update, inline: it runs in the engine's innermost loop (STYLE.md habit 2).
+namespace detail {
+
+// Coefficients of eq. 2.28/2.37 for one step, per unit of scale. With K = k·S and C = c·S
+// (S = D in the continuum form, 1 in the direct form) the ratio K_k/C_k, hence A and B, and the
+// products C·S, D·S and gain·S do not depend on S; and the shear compliances are the normal ones
+// times 2(1 + ν), so D/C is the same in both directions. One set serves every contact and both
+// directions: three divisions a contact (1/A, 1/Ĉ, 1/S).
+struct BurgersStep {
+  double kelvinDecay;  // B/A
+  double kelvinLoad;   // 1 − B/A
+  double gainHat;      // Δt/(2 c_k A)        (gain = gainHat/S)
+  double invCHat;      // 1/(C·S)
+  double dOverC;       // D/C
+};
+
+inline BurgersStep burgersStep(double dt, double kelvinRate, double invKm, double invTwoCm,
+                               double invTwoCk) {
+  const double r = 0.5 * dt * kelvinRate;  // K_k Δt / (2 C_k)
+  const double invA = 1.0 / (1.0 + r);
+  const double gainHat = dt * invTwoCk * invA;
+  const double cHat = gainHat + invKm + dt * invTwoCm;
+  const double invCHat = 1.0 / cHat;
+  return {(1.0 - r) * invA, 2.0 * r * invA, gainHat, invCHat, (cHat - 2.0 * invKm) * invCHat};
+}
+
+}  // namespace detail
+
+inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& h,
+                                      double dt) const {
+  if (!(g.overlap > 0.0)) {
+    h = ContactHistory{};
+    return {};
+  }
+  const double scale = parameters_.scaleWithRadii ? g.sumRadii : 1.0;
+  if (h.active == 0) {  // eq. 2.38–2.40: all of the first overlap is in the Maxwell spring
+    h = ContactHistory{};
+    h.active = 1;
+    h.overlap = g.overlap;
+    h.normalForce = kmNormal_ * scale * g.overlap;
+    return {h.normalForce, Vec3::Zero()};
+  }
+  const double invScale = parameters_.scaleWithRadii ? 1.0 / scale : 1.0;
+  h.flags = 0;
+  const detail::BurgersStep c =
+      detail::burgersStep(dt, kelvinRate_, invKmNormal_, invTwoCmNormal_, invTwoCkNormal_);
+
+  // Normal direction, driven by the signed change of overlap (eq. 2.36–2.37).
+  const double du = g.overlap - h.overlap;
+  double fn = (du + c.kelvinLoad * h.normalKelvin) * (scale * c.invCHat) - c.dOverC * h.normalForce;
+  if (fn < 0.0 && !parameters_.allowTension) {
+    fn = 0.0;  // no tension: the element carries zero force, the Kelvin part recovers freely
+    h.flags |= kTensionCut;
+  }
+  const double gain = c.gainHat * invScale;
+  h.normalKelvin = c.kelvinDecay * h.normalKelvin + gain * (fn + h.normalForce);
+  h.normalForce = fn;
+  h.overlap = g.overlap;
+
+  // Shear direction: same element with compliances 2(1 + ν) times larger, per component of the
+  // tangential displacement increment; the carried state follows the contact frame.
+  const Vec3& n = g.normal;
+  rotateIntoTangentPlane(h.shearForce, n);
+  rotateIntoTangentPlane(h.shearKelvin, n);
+  const Vec3 dus = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * dt;
+  const Vec3 s0 = -h.shearForce;  // element force (stretch positive); the force on i opposes it
+  Vec3 s1 =
+      (dus + c.kelvinLoad * h.shearKelvin) * (scale * c.invCHat * invShearFactor_) - c.dOverC * s0;
+  const double limit = friction_ * std::max(fn, 0.0);
+  const double magnitude2 = s1.squaredNorm();
+  if (magnitude2 > limit * limit) {
+    s1 *= limit / std::sqrt(magnitude2);  // a slider in series takes the excess displacement
+    h.flags |= kSliding;
+  }
+  h.shearKelvin = c.kelvinDecay * h.shearKelvin + (gain * shearFactor_) * (s1 + s0);
+  h.shearForce = -s1;
+  return {fn, h.shearForce};
+}
 
 }  // namespace hmadem
