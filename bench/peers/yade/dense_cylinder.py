@@ -116,15 +116,16 @@ print("compressed at step %d, plate z = %.4f m, force %.1f N" % (O.iter, plate.s
 
 # (4) dense phase with the plate held: relax, then the timed run
 O.run(1000, True)
-t0 = time.time()
+t0, c0 = time.time(), time.process_time()
 O.run(TIMED, True)
 wall_s = time.time() - t0
+cpu_s = time.process_time() - c0  # below wall_s when other jobs take the core
 
 ids = set(sphere_ids)
 pairs = sum(1 for i in O.interactions if i.isReal and i.id1 in ids and i.id2 in ids)
 phi = V_SOLID / (math.pi * R**2 * plate.state.pos[2])
 print(
-    "DENSE N=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g plate_z_m=%.4f plate_force_N=%.1f "
+    "DENSE N=%d steps=%d wall_s=%.3f cpu_s=%.3f particle_steps_per_s=%.4g plate_z_m=%.4f plate_force_N=%.1f "
     "solid_fraction=%.4f contacts_per_particle=%.3f"
-    % (N, TIMED, wall_s, N * TIMED / wall_s, plate.state.pos[2], abs(O.forces.f(plate.id)[2]), phi, 2.0 * pairs / N)
+    % (N, TIMED, wall_s, cpu_s, N * TIMED / wall_s, plate.state.pos[2], abs(O.forces.f(plate.id)[2]), phi, 2.0 * pairs / N)
 )
