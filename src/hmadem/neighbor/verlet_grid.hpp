@@ -37,8 +37,11 @@ class VerletGrid {
   // The largest displacement of a particle since the last build (m).
   double maxDisplacement(const std::vector<Vec3>& position) const;
   bool needsRebuild(const std::vector<Vec3>& position) const {
-    return built_ == false || position.size() != reference_.size() ||
-           2.0 * maxDisplacement(position) > skin_;
+    return !hasList(position.size()) || 2.0 * maxDisplacement(position) > skin_;
+  }
+  // Whether a list was built for this many particles.
+  bool hasList(std::size_t particleCount) const {
+    return built_ && particleCount == reference_.size();
   }
   double skin() const { return skin_; }
   double cellSize() const { return cell_; }

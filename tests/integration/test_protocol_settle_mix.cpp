@@ -1,0 +1,78 @@
+// A polydisperse gradation (the Superpave 19 mm example above a 9.5 mm cut-off: 9.5–25 mm) poured
+// into a 150 mm mold and settled: every particle stays in the mold, the particle mass equals the
+// coarse-aggregate mass the mix asks for, and the bulk solid fraction (away from the wall and the
+// free surface, from exact volumes) is that of a random packing of frictional spheres with a
+// narrow size spread, 0.55–0.66 (Scott 1960 loose/dense limits, raised a little by polydispersity).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "hmadem/analysis/sphere_volumes.hpp"
+#include "hmadem/core/simulation.hpp"
+#include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/mix/mix_file.hpp"
+#include "hmadem/mix/specimen.hpp"
+#include "hmadem/protocol/scenario_setup.hpp"
+
+namespace hmadem {
+
+TEST(SettleMix, PolydisperseGradationPacksRandomlyAndKeepsItsMass) {
+  {
+    std::ifstream in(std::string(HMADEM_SOURCE_DIR) + "/examples/mixes/superpave-19.toml");
+    std::ofstream out("superpave-19-cut-9.5.toml");
+    std::string line;
+    while (std::getline(in, line))
+      out << (line.rfind("cutoff_mm", 0) == 0 ? "cutoff_mm = 9.5" : line) << "\n";
+  }
+  const std::string scenario = R"(
+[scenario]
+seed = 9
+[mold]
+diameter_mm = 150.0
+height_mm = 400.0
+[mix]
+file = "superpave-19-cut-9.5.toml"
+[contact]
+normal_stiffness_N_per_m = 5.0e4
+friction = 0.5
+)";
+  io::ScenarioReader reader = io::ScenarioReader::fromString(scenario, "settle-mix.toml");
+  const protocol::SceneDefinition definition = protocol::readSceneDefinition(reader);
+  reader.finish();
+  const mix::Mix mixFile = mix::readMixFile("superpave-19-cut-9.5.toml");
+  mix::SpecimenTarget target = *mixFile.specimen;
+  const mix::SpecimenParticles expected = mix::specimenParticles(mixFile.design, target);
+
+  Simulation sim(protocol::buildScene(definition));
+  const Particles& p = sim.scene().particles;
+  double mass = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mass += p.mass[i];
+    largest = std::max(largest, p.mass[i]);
+  }
+  // Mass balance: within one (largest) particle of the gradation's coarse mass.
+  EXPECT_NEAR(mass, expected.coarseMass_kg, largest);
+  EXPECT_GT(p.size(), 300u);
+
+  sim.run(static_cast<std::uint64_t>(1.0 / sim.scene().dt));
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    top = std::max(top, p.position[i].z() + p.radius[i]);
+    ASSERT_LT(std::hypot(p.position[i].x(), p.position[i].y()), 0.075) << "left the mold";
+    ASSERT_GT(p.position[i].z() - p.radius[i], -1e-3) << "fell through the bottom";
+  }
+  const double dMax = 0.025;
+  const double rho = 0.075 - dMax, zLo = dMax, zHi = top - 1.5 * dMax;
+  ASSERT_GT(zHi - zLo, 2.0 * dMax);
+  double solid = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    solid += analysis::sphereCylinderSlabVolume(p.position[i], p.radius[i], rho, zLo, zHi);
+  }
+  const double fraction = solid / (kPi * rho * rho * (zHi - zLo));
+  EXPECT_GT(fraction, 0.55);
+  EXPECT_LT(fraction, 0.66);
+  std::cout << "bulk solid fraction " << fraction << " of " << p.size() << " particles\n";
+}
+
+}  // namespace hmadem
