@@ -7,12 +7,14 @@
 
 #include "hmadem/contact/contact_model.hpp"
 #include "hmadem/core/particles.hpp"
+#include "hmadem/core/rigid_bodies.hpp"
 #include "hmadem/geometry/wall.hpp"
 
 namespace hmadem {
 
 struct Scene {
   Particles particles;
+  RigidBodies bodies;  // clumps: owners of the particles whose body ≥ 0
   std::vector<Wall> walls;
   ContactModel particleLaw;  // particle–particle contacts
   ContactModel wallLaw;      // particle–wall contacts (a wall acts as a mirror particle)

@@ -6,6 +6,7 @@
 
 #include "hmadem/contact/contact_kernels.hpp"
 #include "hmadem/core/error.hpp"
+#include "hmadem/motion/clump_integrator.hpp"
 #include "hmadem/motion/leapfrog.hpp"
 
 namespace hmadem {
@@ -43,6 +44,12 @@ void Simulation::updateNeighbours() {
 
   std::vector<ParticlePair> pairs;
   grid_.build(particles.position, particles.radius, pairs);
+  if (!scene_.bodies.empty()) {
+    // Members of one clump never touch each other: the body is rigid.
+    std::erase_if(pairs, [&](const ParticlePair& pair) {
+      return particles.body[pair.i] >= 0 && particles.body[pair.i] == particles.body[pair.j];
+    });
+  }
   pairs_.adopt(std::move(pairs), particles.size());
   wallContacts_.adopt(findWallCandidates(particles, scene_.walls, grid_.skin()), particles.size());
   wallTravel_ = 0.0;
@@ -69,12 +76,14 @@ void Simulation::applyContactForces() {
 }
 
 void Simulation::integrate() {
-  integrateLeapfrog(scene_.particles,
-                    {scene_.gravity, scene_.localDamping, scene_.inertialMassScale}, scene_.dt);
+  const LeapfrogSettings settings{scene_.gravity, scene_.localDamping, scene_.inertialMassScale};
+  integrateLeapfrog(scene_.particles, settings, scene_.dt);
+  if (!scene_.bodies.empty()) integrateClumps(scene_.bodies, scene_.particles, settings, scene_.dt);
 }
 
 double Simulation::kineticEnergy() const {
-  return hmadem::kineticEnergy(scene_.particles, scene_.inertialMassScale);
+  return hmadem::kineticEnergy(scene_.particles, scene_.inertialMassScale) +
+         clumpKineticEnergy(scene_.bodies, scene_.inertialMassScale);
 }
 
 void Simulation::checkFinite() const {

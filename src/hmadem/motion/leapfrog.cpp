@@ -25,6 +25,7 @@ void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, d
   const double scale = settings.inertialMassScale;
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
+    if (particles.body[p] >= 0) continue;  // a clump member moves with its body
     if (particles.isFixed(p)) {
       particles.position[p] += dt * particles.velocity[p];
       continue;
@@ -48,6 +49,7 @@ double kineticEnergy(const Particles& particles, double inertialMassScale) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
 #pragma omp parallel for reduction(+ : sum) schedule(static) if (n > kParallelThreshold)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
+    if (particles.body[p] >= 0) continue;  // counted with its body
     sum += particles.mass[p] * particles.velocity[p].squaredNorm() +
            particles.inertia[p] * particles.angularVelocity[p].squaredNorm();
   }

@@ -13,10 +13,11 @@ struct LeapfrogSettings {
 };
 
 // Advances velocities from t − dt/2 to t + dt/2 and positions from t to t + dt. Particles with
-// kFixed keep their velocity and move with it.
+// kFixed keep their velocity and move with it. Clump members (body ≥ 0) are left to the body
+// stage (motion/clump_integrator.hpp).
 void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt);
 
-// ½ Σ m_inertial v² + ½ Σ I_inertial ω² at the half step (J).
+// ½ Σ m_inertial v² + ½ Σ I_inertial ω² at the half step (J), free spheres only.
 double kineticEnergy(const Particles& particles, double inertialMassScale);
 
 }  // namespace hmadem
