@@ -26,13 +26,17 @@ void Simulation::step() {
 
 void Simulation::driveWalls() {
   for (const WallDriver& driver : drivers_) driver(scene_);
+  // The travel bound accumulates over the steps since the last build (the largest step of any
+  // wall each step, a conservative bound of every wall's own sum).
+  double stepTravel = 0.0;
   for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
     Wall& wall = scene_.walls[w];
     const double reach = w < wallReach_.size() ? wallReach_[w] : 0.0;
-    wallTravel_ = std::max(
-        wallTravel_, (wall.velocity.norm() + wall.angularVelocity.norm() * reach) * scene_.dt);
+    stepTravel = std::max(stepTravel,
+                          (wall.velocity.norm() + wall.angularVelocity.norm() * reach) * scene_.dt);
     wall.advance(scene_.dt);
   }
+  wallTravel_ += stepTravel;
 }
 
 void Simulation::updateNeighbours() {
