@@ -28,8 +28,10 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
           const double sum = r[i] + r[j];
           const double distanceSquared = d.squaredNorm();
           if (distanceSquared >= sum * sum || distanceSquared == 0.0) {
-            history[k].active = 0;
-            results[k] = PairContactResult{};
+            if (history[k].active != 0) {  // a result is zero from the moment its pair separates
+              history[k].active = 0;
+              results[k] = PairContactResult{};
+            }
             continue;
           }
           const double distance = std::sqrt(distanceSquared);
@@ -66,17 +68,26 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
           const std::size_t p = candidate.particle;
           const Wall& wall = walls[candidate.wall];
           auto& slots = contacts.slots(static_cast<std::size_t>(c));
-          const std::array<WallSlot, kWallSlots> previous = slots;
-          std::size_t used = 0;
           const Vec3& centre = particles.position[p];
           const double radius = particles.radius[p];
+          // The touching features first, then each one's history from the slot that had the same
+          // feature at the previous step (a new feature starts fresh).
+          std::array<WallContactPoint, kWallSlots> points;
+          std::size_t used = 0;
           wall.forEachContact(centre, radius, [&](const WallContactPoint& cp) {
-            if (used == kWallSlots) return;  // more than four features at once: ignored
-            WallSlot& slot = slots[used++];
-            slot.history = ContactHistory{};
-            for (const WallSlot& old : previous) {
-              if (old.used != 0 && old.feature == cp.feature) slot.history = old.history;
+            if (used < kWallSlots) points[used++] = cp;  // more than four at once: ignored
+          });
+          std::array<ContactHistory, kWallSlots> carried;
+          for (std::size_t i = 0; i < used; ++i) {
+            carried[i] = ContactHistory{};
+            for (const WallSlot& old : slots) {
+              if (old.used != 0 && old.feature == points[i].feature) carried[i] = old.history;
             }
+          }
+          for (std::size_t i = 0; i < used; ++i) {
+            const WallContactPoint& cp = points[i];
+            WallSlot& slot = slots[i];
+            slot.history = carried[i];
             ContactGeometry g;
             g.normal = cp.normal;
             g.overlap = cp.overlap;
@@ -94,8 +105,10 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
             slot.point = point;
             slot.feature = cp.feature;
             slot.used = 1;
-          });
-          for (std::size_t s = used; s < kWallSlots; ++s) slots[s] = WallSlot{};
+          }
+          for (std::size_t s = used; s < kWallSlots; ++s) {
+            if (slots[s].used != 0) slots[s] = WallSlot{};
+          }
         }
       },
       model);
