@@ -10,6 +10,7 @@
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
+#include "hmadem/protocol/sgc_protocol.hpp"
 
 namespace hmadem::protocol {
 namespace {
@@ -98,9 +99,10 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
 int runScenario(const RunOptions& options) {
   io::ScenarioReader reader = io::ScenarioReader::fromFile(options.scenarioFile, options.overrides);
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  const std::string protocol = reader.choice("scenario.protocol", {"settle"});
+  const std::string protocol = reader.choice("scenario.protocol", {"settle", "sgc"});
   reader.text("scenario.title", "");
   if (protocol == "settle") return runSettle(reader, options);
+  if (protocol == "sgc") return runSgc(reader, options);
   return 2;
 }
 

@@ -1,0 +1,47 @@
+#include "hmadem/control/servo_plate.hpp"
+
+#include <algorithm>
+
+#include "hmadem/core/units.hpp"
+
+namespace hmadem::control {
+
+double ServoPlateParameters::targetForce_N() const {
+  return pressure_kPa * units::kPa * area_m2;
+}
+
+ServoPlate::ServoPlate(std::size_t wall, ServoPlateParameters parameters)
+    : wall_(wall), parameters_(parameters) {}
+
+double ServoPlate::load_N(const Scene& scene) const {
+  return scene.walls[wall_].force.z();
+}
+
+double ServoPlate::pressure_Pa(const Scene& scene) const {
+  return load_N(scene) / parameters_.area_m2;
+}
+
+double ServoPlate::contactStiffness(const Scene& scene) const {
+  const Particles& particles = scene.particles;
+  const Wall& wall = scene.walls[wall_];
+  double stiffness = 0.0;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    wall.forEachContact(particles.position[p], particles.radius[p], [&](const WallContactPoint&) {
+      // A wall acts as a mirror particle: radii sum 2R, as in criticalTimeStep.
+      stiffness += maxStiffness(scene.wallLaw, 2.0 * particles.radius[p]);
+    });
+  }
+  return stiffness;
+}
+
+void ServoPlate::operator()(Scene& scene) const {
+  const double vMax = parameters_.maxSpeed_mm_s * units::mm;
+  const double error = parameters_.targetForce_N() - load_N(scene);  // > 0: push harder
+  const double k = contactStiffness(scene);
+  double speed = vMax;  // downward speed
+  if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -vMax, vMax);
+  Wall& wall = scene.walls[wall_];
+  wall.velocity = Vec3(0.0, 0.0, -speed);
+}
+
+}  // namespace hmadem::control

@@ -1,0 +1,49 @@
+#pragma once
+// ServoPlate: holds a target vertical pressure on a platen by moving it (the constant-pressure
+// engine of appendix C of the founding document). Each step the platen moves by the force error
+// divided by the stiffness of the contacts it touches, times a gain, capped at a speed:
+//   Δz = gain · (F_target − F) / Σ k_contact,   |Δz| ≤ v_max · Δt.
+// Appendix C uses gain 1 and the contact k_n; here k is the law's instantaneous stiffness
+// (maxStiffness, the Maxwell spring for Burgers), which never overestimates the response, and the
+// gain below 1 keeps the plate from chasing the particles' dynamic rebound. Without contacts the
+// plate advances at v_max (the approach of appendix C when stiffnessCompressionPlate = 0).
+
+#include <cstddef>
+
+#include "hmadem/core/scene.hpp"
+
+namespace hmadem::control {
+
+struct ServoPlateParameters {
+  double pressure_kPa = 600.0;  // target vertical pressure (AASHTO T 312: 600 kPa)
+  double area_m2 = 0.0;         // loaded area the pressure acts on (m²), > 0
+  // Fraction of the force error closed per step, in (0, 1]. On the column pack of
+  // tests/physics/test_control_servo_plate.cpp 0.5 rings at the contact frequency (±10 %) and
+  // 0.2 and below hold the pressure within ±2 % every step.
+  double gain = 0.1;
+  double maxSpeed_mm_s = 50.0;   // speed cap of the platen (appendix C: max_vel)
+  double targetForce_N() const;  // pressure × area
+};
+
+// The platen pushes downward (−z): the particles load it upward, so its load is +force.z.
+class ServoPlate {
+ public:
+  ServoPlate(std::size_t wall, ServoPlateParameters parameters);
+
+  // A wall driver: sets the platen's vertical velocity for this step (x and y velocity zero,
+  // angular velocity untouched, so a gyration driver added after it can tilt and turn it).
+  void operator()(Scene& scene) const;
+
+  // Vertical load on the platen from the last step (N) and the pressure it means (Pa).
+  double load_N(const Scene& scene) const;
+  double pressure_Pa(const Scene& scene) const;
+  // Σ k of the particles touching the platen now (N/m).
+  double contactStiffness(const Scene& scene) const;
+  const ServoPlateParameters& parameters() const { return parameters_; }
+
+ private:
+  std::size_t wall_;
+  ServoPlateParameters parameters_;
+};
+
+}  // namespace hmadem::control

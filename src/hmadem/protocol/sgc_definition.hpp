@@ -1,0 +1,52 @@
+#pragma once
+// The [sgc] table of a scenario (protocol "sgc", chapter 4 of the founding document): the
+// gyratory compactor's settings with AASHTO T 312 defaults, the servo, the stop rule, the report
+// points N_ini / N_des / N_max and the density scaling (DESIGN.md "Density scaling").
+
+#include <vector>
+
+#include "hmadem/control/gyratory_motion.hpp"
+#include "hmadem/control/servo_plate.hpp"
+#include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/protocol/scenario_setup.hpp"
+
+namespace hmadem::protocol {
+
+struct SgcDefinition {
+  control::GyratoryMotionParameters gyration;  // angle_deg, speed_rpm, kinematics
+  control::ServoPlateParameters servo;         // pressure_kPa, gain, max speed
+  int gyrations = 160;                         // stop after this many (default N_max)
+  double stopHeight_mm = 0.0;                  // 0: no height stop
+  int nIni = 8, nDes = 100, nMax = 160;        // report points (Superpave design levels)
+  double platenGap_mm = 1.0;                   // top platen placed this far above the packing
+  double preloadMaxTime_s = 5.0;               // servo-only stage before gyration, at most
+  double preloadTolerance = 0.02;              // ends when the pressure is within ±2 %
+  std::vector<int> snapshotGyrations;          // default: N_ini, N_des, N_max (≤ gyrations)
+  // Density scaling: explicit [engine] inertial_mass_scale, or automatic so that the design
+  // inertial number (targetInertialNumber) is met; the run warns above warnInertialNumber.
+  double targetInertialNumber = 1e-3;
+  double warnInertialNumber = 1e-2;
+  double warnKineticToWork = 1e-2;
+  bool explicitMassScale = false;
+  // Settling under gravity runs with its own (small) mass scale: gravity acts on the true mass, so
+  // a scaled inertia would fall S times more slowly and the kinetic-energy criterion would hold
+  // before the particles had moved. The compaction scale is switched in after settling.
+  double settleMassScale = 1.0;
+};
+
+// Reads [sgc] (and records whether [engine] inertial_mass_scale was given). Checks the mold
+// against the largest particle of `scene`.
+SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene);
+
+// The design shear rate of a gyration (1/s): the mold's tilt θ swept at 2πf, plus a vertical
+// strain rate of 1 % per gyration (early compaction), so that an angle of 0 still has a rate.
+double designShearRate(const control::GyratoryMotionParameters& gyration);
+// Mean particle diameter (m).
+double meanDiameter(const ParticleDefinition& particles);
+// Inertial number I = γ̇ d √(S ρ / p) of a packing whose inertia is scaled by S.
+double inertialNumber(double shearRate_1_s, double diameter_m, double density_kg_m3,
+                      double pressure_Pa, double massScale);
+// The mass scale S ≥ 1 that gives the target inertial number at the design shear rate.
+double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene);
+
+}  // namespace hmadem::protocol

@@ -1,0 +1,146 @@
+"""`hmadem run` on a small Superpave gyratory compaction (protocol "sgc"): a 100 mm mold with the
+Superpave 19 mix cut at 4.75 mm (about a thousand particles), Burgers contacts, heavy density
+scaling, 5 gyrations. Checks the output contract, one curve row per gyration, monotone
+densification, the servo pressure, eq. 4-1 from the height, the summary's N_ini/N_des/N_max, and
+that bad protocol values exit with code 2 before any work."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+hmadem, source = sys.argv[1], sys.argv[2]
+failures = []
+checks = [0]
+
+
+def check(condition, what):
+    checks[0] += 1
+    if not condition:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
+    mix = f.read()
+mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 4.75")
+mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 50.0")
+with open("mix.toml", "w") as f:
+    f.write(mix)
+
+SCENARIO = """
+[scenario]
+protocol = "sgc"
+seed = 2
+[mold]
+diameter_mm = 100.0
+height_mm = 100.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "burgers"
+[settle]
+max_time_s = 0.5
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+[sgc]
+angle_deg = 1.25
+speed_rpm = 30.0
+pressure_kPa = 600.0
+gyrations = 5
+n_ini = 2
+n_des = 4
+n_max = 5
+target_inertial_number = 2e-2
+snapshot_gyrations = [0, 2, 5]
+[output]
+record_interval_s = 0.05
+"""
+
+
+def write(name, text):
+    with open(name, "w") as f:
+        f.write(text)
+    return name
+
+
+def run(*args):
+    return subprocess.run([hmadem, *args], capture_output=True, text=True, timeout=600)
+
+
+scenario = write("sgc.toml", SCENARIO)
+subprocess.run(["rm", "-rf", "out"])
+r = run("run", scenario, "-o", "out", "--threads", "2")
+check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
+
+for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv",
+             "settle/curve.csv"]:
+    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
+with open("out/curve.csv") as f:
+    rows = list(csv.DictReader(f))
+for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
+               "kinetic_energy_J", "air_voids_particles_pct", "inertial_number", "kinetic_to_work"]:
+    check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+cycles = [float(row["cycle"]) for row in rows]
+check(cycles == [0, 1, 2, 3, 4, 5], f"one row per gyration 0..5 ({cycles})")
+heights = [float(row["height_mm"]) for row in rows]
+# Monotone densification: the platen never rises by more than 1 µm from one gyration to the next.
+check(all(b <= a + 1e-3 for a, b in zip(heights, heights[1:])), f"height falls gyration by gyration {heights}")
+check(heights[-1] < heights[0] - 0.05, f"the specimen densifies by more than 0.05 mm ({heights})")
+voids = [float(row["air_voids_pct"]) for row in rows]
+check(all(b <= a + 1e-3 for a, b in zip(voids, voids[1:])), f"air voids fall ({voids})")
+for row in rows[1:]:
+    p = float(row["pressure_kPa"])
+    check(abs(p - 600.0) < 0.05 * 600.0, f"gyration {row['cycle']}: mean pressure within 5 % of 600 kPa ({p})")
+    check(abs(float(row["gmm_pct"]) + float(row["air_voids_pct"]) - 100.0) < 1e-9, "%Gmm = 100 - air voids")
+    check(float(row["inertial_number"]) > 0.0, "inertial number reported")
+
+summary = json.load(open("out/summary.json"))
+for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
+            "specimen", "n_ini", "n_des", "n_max", "quasi_static"]:
+    check(key in summary, f"summary.json has {key}")
+for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
+    check(key in summary.get("final", {}), f"summary.final has {key}")
+check(summary.get("protocol") == "sgc", "protocol is sgc")
+check(summary.get("final", {}).get("cycle") == 5, "final at gyration 5")
+check(300 < summary.get("particles", 0) <= 2500, f"a small specimen ({summary.get('particles')} particles)")
+for key, n in [("n_ini", 2), ("n_des", 4), ("n_max", 5)]:
+    entry = summary.get(key) or {}
+    check(entry.get("cycle") == n, f"{key} at gyration {n}")
+    if rows and entry:
+        check(abs(entry.get("height_mm", 0) - heights[n]) < 1e-9, f"{key} height agrees with curve.csv")
+
+# Eq. 4-1 from the height: V_CA / (A h) (1 + FA/CA + binder/CA) is the solid fraction.
+with open("out/specimen.csv") as f:
+    specimen = list(csv.DictReader(f))
+v_ca = sum(4.0 / 3.0 * math.pi * float(p["radius_mm"]) ** 3 for p in specimen)
+s = summary.get("specimen", {})
+area = math.pi * 50.0 ** 2
+expected = 100.0 * (1.0 - v_ca / (area * heights[-1]) * (1.0 + s.get("fine_to_coarse", 0) + s.get("binder_to_coarse", 0)))
+check(abs(expected - voids[-1]) < 1e-6, f"air voids by eq. 4-1 from the height ({expected} vs {voids[-1]})")
+check(s.get("fine_to_coarse", 0) > 0.3, "mix ratios carried into the summary")
+with open("out/snapshots/index.csv") as f:
+    index = list(csv.DictReader(f))
+check(len(index) >= 3, f"snapshots at the chosen gyrations ({len(index)})")
+
+# Bad protocol values: exit 2, the key named, nothing written.
+cases = [
+    (SCENARIO.replace("angle_deg = 1.25", "angle_deg = -0.5"), ["sgc.angle_deg"]),
+    (SCENARIO.replace("angle_deg = 1.25", "angle_deg = 5.0"), ["sgc.angle_deg", "[0, 5)"]),
+    (SCENARIO.replace("pressure_kPa = 600.0", "pressure_kPa = 0.0"), ["sgc.pressure_kPa"]),
+    (SCENARIO.replace("speed_rpm = 30.0", "speed_rpm = 0.0"), ["sgc.speed_rpm"]),
+    (SCENARIO.replace('[mix]\nfile = "mix.toml"', "[particles]\ncount = 50\ndiameter_min_mm = 6.0\ndiameter_max_mm = 30.0")
+     .replace("diameter_mm = 100.0", "diameter_mm = 25.0"), ["diameter_max_mm", "mold"]),
+    (SCENARIO.replace('[sgc]', '[sgc]\nkinematics = "spin"'), ["sgc.kinematics", "real"]),
+]
+for k, (text, words) in enumerate(cases):
+    name = write(f"bad{k}.toml", text)
+    r = run("run", name, "-o", f"bad{k}")
+    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
+    for word in words:
+        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()[-300:]}")
+    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+
+print(f"run_sgc: {checks[0] - len(failures)} of {checks[0]} checks passed")
+sys.exit(1 if failures else 0)

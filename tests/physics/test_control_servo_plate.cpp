@@ -1,0 +1,115 @@
+// ServoPlate (appendix C of the founding document) on an elastic pack: 4 × 4 columns of three
+// equal spheres standing in a box that fits them exactly, loaded by a servo-driven top platen. The
+// columns carry the load axially, so the servo must find the platen position where the linear
+// contacts carry exactly p·A. Checks: the mean pressure over the last 1000 steps within ±2 % of the
+// target, every step of that window within ±2 %, and again after the target is doubled.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "../support/scene_builders.hpp"
+#include "hmadem/control/servo_plate.hpp"
+#include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/motion/time_step.hpp"
+
+namespace hmadem {
+namespace {
+
+constexpr double kRadius = 0.0025, kStiffness = 1e5;
+constexpr double kSide = 8.0 * kRadius;  // 4 columns a side
+
+struct Window {
+  double mean = 0.0, min = 1e300, max = -1e300;
+};
+
+Window holdPressure(Simulation& sim, const control::ServoPlate& servo, int settleSteps,
+                    int windowSteps) {
+  for (int s = 0; s < settleSteps; ++s) sim.step();
+  Window w;
+  for (int s = 0; s < windowSteps; ++s) {
+    sim.step();
+    const double p = servo.pressure_Pa(sim.scene());
+    w.mean += p / windowSteps;
+    w.min = std::min(w.min, p);
+    w.max = std::max(w.max, p);
+  }
+  return w;
+}
+
+Simulation columnPack() {
+  Scene scene = testing::emptyScene(0.0, Vec3::Zero(), 0.3);
+  scene.particleLaw = testing::linearLaw(kStiffness, 0.5, 0.0);
+  scene.wallLaw = scene.particleLaw;
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b) {
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 x(kRadius * (2 * a + 1) - 0.5 * kSide, kRadius * (2 * b + 1) - 0.5 * kSide,
+                     kRadius * (2 * c + 1));
+        scene.particles.addSphere(x, kRadius, 2650.0);
+      }
+    }
+  }
+  // The box holds the columns upright (frictionless columns of spheres buckle otherwise).
+  scene.walls.push_back(makeBox(kSide, kSide, 0.05, Vec3::Zero(), "box"));
+  scene.walls.push_back(
+      makePlane(Vec3(0.0, 0.0, 6.0 * kRadius + 0.001), -Vec3::UnitZ(), "top platen"));
+  scene.dt = criticalTimeStep(scene, 0.2);
+  return Simulation(std::move(scene));
+}
+
+TEST(ServoPlate, HoldsThePressureOnAnElasticPack) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.pressure_kPa = 100.0;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 100.0;
+  const control::ServoPlate servo(1, p);
+  sim.addWallDriver(servo);
+  const Window w = holdPressure(sim, servo, 20000, 1000);
+  const double target = p.pressure_kPa * 1e3;
+  EXPECT_NEAR(w.mean, target, 0.02 * target);  // ±2 %
+  EXPECT_GT(w.min, 0.98 * target);             // every step within ±2 %
+  EXPECT_LT(w.max, 1.02 * target);
+  // The platen stands where 16 columns of two particle contacts and two wall contacts in series
+  // carry the force: 4 springs of k in series per column, so a shortening of 4 F / (16 k).
+  const double shortening = 4.0 * p.targetForce_N() / (16.0 * kStiffness);
+  EXPECT_NEAR(sim.scene().walls[1].pose.position.z(), 6.0 * kRadius - shortening,
+              0.02 * shortening);  // 2 % of the shortening
+}
+
+TEST(ServoPlate, FollowsAStepInTheTarget) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.pressure_kPa = 100.0;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 100.0;
+  sim.addWallDriver(control::ServoPlate(1, p));
+  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
+  // A second servo with twice the target takes over (the first is removed with its scene copy).
+  Scene scene = sim.scene();
+  Simulation doubled(std::move(scene));
+  p.pressure_kPa = 200.0;
+  const control::ServoPlate servo(1, p);
+  doubled.addWallDriver(servo);
+  const Window w = holdPressure(doubled, servo, 20000, 1000);
+  EXPECT_NEAR(w.mean, 2e5, 0.02 * 2e5);  // ±2 %
+  EXPECT_GT(w.min, 0.98 * 2e5);
+  EXPECT_LT(w.max, 1.02 * 2e5);
+}
+
+TEST(ServoPlate, AdvancesAtTheSpeedCapWithoutContacts) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 10.0;
+  sim.addWallDriver(control::ServoPlate(1, p));
+  const double z0 = sim.scene().walls[1].pose.position.z();
+  for (int s = 0; s < 10; ++s) sim.step();
+  EXPECT_NEAR(z0 - sim.scene().walls[1].pose.position.z(), 10e-3 * 10 * sim.scene().dt,
+              1e-12);  // rounding only
+}
+
+}  // namespace
+}  // namespace hmadem
