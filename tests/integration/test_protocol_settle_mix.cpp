@@ -1,8 +1,9 @@
 // A polydisperse gradation (the Superpave 19 mm example above a 9.5 mm cut-off: 9.5–25 mm) poured
-// into a 150 mm mold and settled: every particle stays in the mold, the particle mass equals the
-// coarse-aggregate mass the mix asks for, and the bulk solid fraction (away from the wall and the
-// free surface, from exact volumes) is that of a random packing of frictional spheres with a
-// narrow size spread, 0.55–0.66 (Scott 1960 loose/dense limits, raised a little by polydispersity).
+// (specimen 150 × 300 mm) into a 150 mm mold and settled: every particle stays in the mold, the
+// particle mass equals the coarse-aggregate mass the mix asks for, and the bulk solid fraction
+// (away from the wall and the free surface, from exact volumes) is that of a random packing of
+// frictional spheres with a narrow size spread, 0.55–0.66 (Scott 1960 loose/dense limits, raised a
+// little by polydispersity).
 
 #include <gtest/gtest.h>
 
@@ -22,8 +23,13 @@ TEST(SettleMix, PolydisperseGradationPacksRandomlyAndKeepsItsMass) {
     std::ifstream in(std::string(HMADEM_SOURCE_DIR) + "/examples/mixes/superpave-19.toml");
     std::ofstream out("superpave-19-cut-9.5.toml");
     std::string line;
-    while (std::getline(in, line))
-      out << (line.rfind("cutoff_mm", 0) == 0 ? "cutoff_mm = 9.5" : line) << "\n";
+    // Coarser cut-off (9.5 mm) and a taller specimen (300 mm): about a thousand particles, a
+    // column tall enough for a bulk region away from the floor and the free surface.
+    while (std::getline(in, line)) {
+      if (line.rfind("cutoff_mm", 0) == 0) line = "cutoff_mm = 9.5";
+      if (line.rfind("height_mm", 0) == 0) line = "height_mm = 300.0";
+      out << line << "\n";
+    }
   }
   const std::string scenario = R"(
 [scenario]
