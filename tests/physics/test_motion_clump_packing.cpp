@@ -102,7 +102,7 @@ TEST(ClumpPacking, PouredClumpsPackLooserThanSpheresOfTheSameGradation) {
   // Random poured spheres with friction: 0.55–0.64.
   EXPECT_GT(sphereBed.fraction, 0.50);
   EXPECT_LT(sphereBed.fraction, 0.66);
-  // Looser: measured 0.540 against 0.568 (Δ = 0.028); the test asks for Δ > 0.015, about half,
+  // Looser: measured 0.538 against 0.568 (Δ = 0.030); the test asks for Δ > 0.015, about half,
   // as the scatter of one 234-grain bed between seeds has not been measured.
   EXPECT_LT(clumpBed.fraction, sphereBed.fraction - 0.015);
   EXPECT_GT(clumpBed.top, sphereBed.top);  // the same solid volume stands taller

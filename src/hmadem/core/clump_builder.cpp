@@ -16,9 +16,10 @@ void makeMember(Particles& particles, std::size_t p, double radius, double mass,
   particles.body[p] = b;
 }
 
-std::size_t attachClump(Scene& scene, const ClumpShape& shape, const Vec3& centre, double d,
+// Centre and velocity by value: they may be a replaced sphere's, and adding members reallocates.
+std::size_t attachClump(Scene& scene, const ClumpShape& shape, const Vec3 centre, double d,
                         double density, const Quat& orientation, std::size_t firstMember,
-                        const Vec3& velocity) {
+                        const Vec3 velocity) {
   if (!(d > 0.0) || !(density > 0.0)) throw std::invalid_argument("addClump: D_e and ρ > 0");
   Particles& particles = scene.particles;
   RigidBodies& bodies = scene.bodies;

@@ -166,6 +166,7 @@ SceneDefinition readSceneDefinition(io::ScenarioReader& reader) {
   d.mold = readMold(reader);
   d.particles = reader.has("mix.file") ? readMixParticles(reader, d.mold, d.mix)
                                        : readParticles(reader, d.mold);
+  d.shape = readShape(reader);
   readContactLaws(reader, d.particleLaw, d.wallLaw);
   d.engine = readEngine(reader);
   return d;
@@ -192,13 +193,17 @@ Scene buildScene(const SceneDefinition& definition) {
   region.bottom_m = 0.0;
   region.height_m = mold.height_mm * units::mm;
   region.growUpward = true;
-  const mix::PlacementResult placed = mix::placeSpheres(radii, region, definition.seed);
+  // Clumps are placed as their bounding spheres, then built inside them.
+  const ShapePlan shapes = planShapes(definition.shape, radii.size(), definition.seed);
+  const mix::PlacementResult placed =
+      mix::placeSpheres(shapes.placementRadii(radii), region, definition.seed);
 
   Scene scene;
   scene.particles.reserve(radii.size());
   for (std::size_t p = 0; p < radii.size(); ++p) {
     scene.particles.addSphere(placed.centres[p], radii[p], pd.density_kg_m3);
   }
+  applyShapes(scene, definition.shape, shapes, definition.seed);
   // The mold wall reaches above the generated column so nothing leaves it while settling.
   const double wallHeight = std::max(mold.height_mm * units::mm, placed.top_m * 1.05);
   if (mold.shape == MoldShape::Cylinder) {

@@ -11,6 +11,7 @@
 #include "hmadem/core/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
+#include "hmadem/protocol/particle_shapes.hpp"
 
 namespace hmadem::protocol {
 
@@ -57,6 +58,7 @@ struct SceneDefinition {
   MixRatios mix;
   MoldDefinition mold;
   ParticleDefinition particles;
+  ShapeDefinition shape;  // [particles] shape: spheres, or a share of clumps
   ContactModel particleLaw;
   ContactModel wallLaw;
   EngineSettings engine;
