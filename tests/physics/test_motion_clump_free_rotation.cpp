@@ -65,10 +65,10 @@ TEST(ClumpFreeRotation, IntermediateAxisFlipsWhileMomentumAndEnergyAreKept) {
             << ", finite-difference L error " << fdError << "\n";
   EXPECT_LT(minOmega1, -0.9 * w0);     // the spin flipped over
   EXPECT_LT(maxMomentumError, 1e-12);  // no torque: L kept to round-off
-  EXPECT_LT(fdError, 1e-3);            // O((ω dt)²) consistency of q with L
-  EXPECT_LT(maxEnergyError, 1e-4);     // bounded O((ω dt)²) error, measured ~2e-5
-  // No drift: the energy at the end is as close as the bound after 400 rad.
-  EXPECT_LT(std::abs(sim.kineticEnergy() / e0 - 1.0), 1e-4);
+  EXPECT_LT(fdError, 5e-5);            // O((ω dt)²) consistency of q with L, measured 5.0e-6
+  EXPECT_LT(maxEnergyError, 1e-5);     // bounded O((ω dt)²) error, measured 1.8e-6
+  // No drift: the energy at the end is within the bound after 400 rad.
+  EXPECT_LT(std::abs(sim.kineticEnergy() / e0 - 1.0), 1e-5);
 }
 
 TEST(ClumpFreeRotation, LargestAndSmallestAxesAreStable) {
