@@ -78,7 +78,10 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
 
 double designShearRate(const control::GyratoryMotionParameters& gyration) {
   const double f = gyration.frequency_Hz();
-  return 2.0 * kPi * f * std::tan(gyration.angle_deg * units::deg) + 0.01 * f;
+  // Static compression (angle 0) is scaled as the standard 1.25° gyration is, so that runs with
+  // and without gyration share one mass scale and differ only in the motion.
+  const double angle_deg = gyration.angle_deg > 0.0 ? gyration.angle_deg : 1.25;
+  return 2.0 * kPi * f * std::tan(angle_deg * units::deg) + 0.01 * f;
 }
 
 double meanDiameter(const ParticleDefinition& particles) {

@@ -39,7 +39,7 @@ struct SgcDefinition {
 SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene);
 
 // The design shear rate of a gyration (1/s): the mold's tilt θ swept at 2πf, plus a vertical
-// strain rate of 1 % per gyration (early compaction), so that an angle of 0 still has a rate.
+// strain rate of 1 % per gyration (early compaction). An angle of 0 uses the rate of 1.25°.
 double designShearRate(const control::GyratoryMotionParameters& gyration);
 // Mean particle diameter (m).
 double meanDiameter(const ParticleDefinition& particles);
