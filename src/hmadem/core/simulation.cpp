@@ -41,10 +41,12 @@ void Simulation::driveWalls() {
 
 void Simulation::updateNeighbours() {
   const Particles& particles = scene_.particles;
-  const bool pairsStale = grid_.needsRebuild(particles.position);
-  const bool wallsStale = !pairsStale && !scene_.walls.empty() &&
-                          grid_.maxDisplacement(particles.position) + wallTravel_ > grid_.skin();
-  if (!pairsStale && !wallsStale) return;
+  // Pairs stay valid while no particle moved more than half the skin; wall candidates while a
+  // particle's and the wall surface's motion together stay below the skin.
+  if (grid_.hasList(particles.size())) {
+    const double moved = grid_.maxDisplacement(particles.position);
+    if (2.0 * moved <= grid_.skin() && moved + wallTravel_ <= grid_.skin()) return;
+  }
 
   std::vector<ParticlePair> pairs;
   grid_.build(particles.position, particles.radius, pairs);
