@@ -4,18 +4,10 @@
 #include <cmath>
 
 #include "hmadem/core/parallel.hpp"
+#include "hmadem/motion/local_damping.hpp"
 
 namespace hmadem {
 namespace {
-
-Vec3 dampedLocally(const Vec3& force, const Vec3& velocity, double alpha) {
-  Vec3 out;
-  for (int a = 0; a < 3; ++a) {
-    const double sign = velocity[a] > 0.0 ? 1.0 : (velocity[a] < 0.0 ? -1.0 : 0.0);
-    out[a] = force[a] - alpha * std::abs(force[a]) * sign;
-  }
-  return out;
-}
 
 // ω = R I⁻¹ Rᵀ L.
 Vec3 angularVelocityOf(const Quat& q, const Vec3& angularMomentum, const Vec3& inertia) {

@@ -3,21 +3,9 @@
 #include <cmath>
 
 #include "hmadem/core/parallel.hpp"
+#include "hmadem/motion/local_damping.hpp"
 
 namespace hmadem {
-namespace {
-
-// Cundall local damping of one vector, component by component.
-Vec3 dampedLocally(const Vec3& force, const Vec3& velocity, double alpha) {
-  Vec3 out;
-  for (int a = 0; a < 3; ++a) {
-    const double sign = velocity[a] > 0.0 ? 1.0 : (velocity[a] < 0.0 ? -1.0 : 0.0);
-    out[a] = force[a] - alpha * std::abs(force[a]) * sign;
-  }
-  return out;
-}
-
-}  // namespace
 
 void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
