@@ -43,13 +43,13 @@ foreach(script IN LISTS cli_tests)
   get_filename_component(name ${script} NAME_WE)
   get_filename_component(ext ${script} EXT)
   set(workdir ${CMAKE_CURRENT_BINARY_DIR}/cli-work/${name})
-  file(MAKE_DIRECTORY ${workdir})
+  set(fresh_dir ${CMAKE_CURRENT_SOURCE_DIR}/support/fresh_dir.sh)
   if(ext STREQUAL ".py")
-    add_test(NAME cli.${name} COMMAND ${hmadem_python} ${script} $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR}
-             WORKING_DIRECTORY ${workdir})
+    add_test(NAME cli.${name} COMMAND bash ${fresh_dir} ${workdir} ${hmadem_python} ${script}
+                                      $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR})
   else()
-    add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR}
-             WORKING_DIRECTORY ${workdir})
+    add_test(NAME cli.${name} COMMAND bash ${fresh_dir} ${workdir} bash ${script}
+                                      $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
 
