@@ -11,10 +11,11 @@ namespace hmadem {
 
 // Kinematics of one contact at the current step, built by the narrow phase.
 struct ContactGeometry {
-  Vec3 normal;             // unit, from particle j (or the wall) toward particle i
-  double overlap = 0.0;    // δ > 0 when touching (m)
-  Vec3 relativeVelocity;   // velocity of i minus that of j (or of the wall) at the contact point (m/s)
-  double sumRadii = 0.0;   // R_a + R_b; a wall acts as a mirror particle: 2 R_a (DESIGN.md)
+  Vec3 normal;            // unit, from particle j (or the wall) toward particle i
+  double overlap = 0.0;   // δ > 0 when touching (m)
+  Vec3 relativeVelocity;  // velocity of i minus that of j (or of the wall) at the contact point
+                          // (m/s)
+  double sumRadii = 0.0;  // R_a + R_b; a wall acts as a mirror particle: 2 R_a (DESIGN.md)
   double effectiveRadius = 0.0;  // R_a R_b / (R_a + R_b); for a wall R_a
   double effectiveMass = 0.0;    // m_a m_b / (m_a + m_b); for a wall m_a (kg)
 };
