@@ -8,28 +8,13 @@
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/protocol/run_report.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_protocol.hpp"
 
 namespace hmadem::protocol {
 namespace {
-
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_m, VoidsRatios ratios) {
-  nlohmann::json j;
-  j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
-  if (mold.shape == MoldShape::Cylinder) {
-    j["diameter_mm"] = mold.diameter_mm;
-  } else {
-    j["length_mm"] = mold.length_mm;
-    j["width_mm"] = mold.width_mm;
-  }
-  j["bottom_mm"] = 0.0;
-  j["height_mm"] = units::toMm(height_m);
-  j["fine_to_coarse"] = ratios.fineToCoarse;
-  j["binder_to_coarse"] = ratios.binderToCoarse;
-  return j;
-}
 
 int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   const SceneDefinition definition = readSceneDefinition(reader);
@@ -55,11 +40,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   try {
     result = settle(sim, settleDefinition, frame, output);
   } catch (const InstabilityError& e) {
-    output.log().print("error: run unstable: {}", e.what());
-    fmt::print(stderr, "hmadem: run unstable: {}\n", e.what());
-    extra["status"] = "unstable";
-    extra["error"] = e.what();
-    code = 1;
+    code = reportInstability(e, output, extra);
   }
   const Scene& scene = sim.scene();
   output.snapshot(scene, 0.0, units::toMm(result.height_m));
@@ -84,7 +65,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
                     {"kinetic_energy_ratio", result.kineticEnergyRatio},
                     {"criterion", settleDefinition.kineticEnergyRatio}};
   json["solid_fraction"] = 1.0 - voids / 100.0;
-  json["specimen"] = specimenJson(definition.mold, result.height_m, frame.ratios);
+  json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);

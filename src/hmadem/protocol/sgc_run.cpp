@@ -12,6 +12,7 @@
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/motion/time_step.hpp"
+#include "hmadem/protocol/run_report.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_protocol.hpp"
 
@@ -94,11 +95,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
                        settled.time_s, compactionScale, scene.dt);
     result = compactSgc(sim, sgc, sgcFrame, output);
   } catch (const InstabilityError& e) {
-    output.log().print("error: run unstable: {}", e.what());
-    fmt::print(stderr, "hmadem: run unstable: {}\n", e.what());
-    extra["status"] = "unstable";
-    extra["error"] = e.what();
-    code = 1;
+    code = reportInstability(e, output, extra);
   }
   const Scene& scene = sim.scene();
   const GyrationState last = result.curve.empty() ? GyrationState{} : result.curve.back();
@@ -146,12 +143,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   json["simulated_time_s"] = scene.time;
   json["threads"] = omp_get_max_threads();
   json["seed"] = definition.seed;
-  json["specimen"] = {{"shape", "cylinder"},
-                      {"diameter_mm", definition.mold.diameter_mm},
-                      {"bottom_mm", 0.0},
-                      {"height_mm", last.height_mm},
-                      {"fine_to_coarse", frame.ratios.fineToCoarse},
-                      {"binder_to_coarse", frame.ratios.binderToCoarse}};
+  json["specimen"] = specimenJson(definition.mold, last.height_mm, frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);
