@@ -73,6 +73,34 @@ struct BurgersLawParameters {
   bool allowTension = false;  // false: no tension while overlapping (see the header comment)
 };
 
+namespace detail {
+
+// Coefficients of eq. 2.28/2.37 for one step, per unit of scale. With K = k·S and C = c·S
+// (S = D in the continuum form, 1 in the direct form) the ratio K_k/C_k, hence A and B, and the
+// products C·S, D·S and gain·S do not depend on S; and the shear compliances are the normal ones
+// times 2(1 + ν), so D/C is the same in both directions. One set serves every contact and both
+// directions: three divisions a contact (1/A, 1/Ĉ, 1/S).
+struct BurgersStep {
+  double dt;
+  double kelvinDecay;  // B/A
+  double kelvinLoad;   // 1 − B/A
+  double gainHat;      // Δt/(2 c_k A)        (gain = gainHat/S)
+  double invCHat;      // 1/(C·S)
+  double dOverC;       // D/C
+};
+
+inline BurgersStep burgersStep(double dt, double kelvinRate, double invKm, double invTwoCm,
+                               double invTwoCk) {
+  const double r = 0.5 * dt * kelvinRate;  // K_k Δt / (2 C_k)
+  const double invA = 1.0 / (1.0 + r);
+  const double gainHat = dt * invTwoCk * invA;
+  const double cHat = gainHat + invKm + dt * invTwoCm;
+  const double invCHat = 1.0 / cHat;
+  return {dt, (1.0 - r) * invA, 2.0 * r * invA, gainHat, invCHat, (cHat - 2.0 * invKm) * invCHat};
+}
+
+}  // namespace detail
+
 // One Burgers element in SI contact units: K in N/m, C in N·s/m.
 using BurgersElement = rheology::BurgersParameters;
 
@@ -86,7 +114,16 @@ class BurgersLaw {
   // (−1, 0.5) or a friction angle outside [0°, 90°).
   explicit BurgersLaw(const BurgersLawParameters& parameters = {});
 
-  ContactForce force(const ContactGeometry& g, ContactHistory& h, double dt) const;
+  ContactForce force(const ContactGeometry& g, ContactHistory& h, double dt) const {
+    return force(g, h, step(dt));
+  }
+  // The coefficients of eq. 2.28/2.37 depend on Δt alone: a kernel computes them once per sweep
+  // (three divisions saved per contact) and passes them to every contact.
+  detail::BurgersStep step(double dt) const {
+    return detail::burgersStep(dt, kelvinRate_, invKmNormal_, invTwoCmNormal_, invTwoCkNormal_);
+  }
+  ContactForce force(const ContactGeometry& g, ContactHistory& h,
+                     const detail::BurgersStep& c) const;
 
   // Contact parameters of this law for a contact with R_a + R_b = sumRadii (ignored in the
   // direct form): the oracles of the closed forms in rheology/burgers_model.hpp.
@@ -134,35 +171,8 @@ class BurgersLaw {
 double burgersCriticalTimeStep(const BurgersElement& element, double mass);
 
 // The per-contact update, inline: it runs in the engine's innermost loop (STYLE.md habit 2).
-namespace detail {
-
-// Coefficients of eq. 2.28/2.37 for one step, per unit of scale. With K = k·S and C = c·S
-// (S = D in the continuum form, 1 in the direct form) the ratio K_k/C_k, hence A and B, and the
-// products C·S, D·S and gain·S do not depend on S; and the shear compliances are the normal ones
-// times 2(1 + ν), so D/C is the same in both directions. One set serves every contact and both
-// directions: three divisions a contact (1/A, 1/Ĉ, 1/S).
-struct BurgersStep {
-  double kelvinDecay;  // B/A
-  double kelvinLoad;   // 1 − B/A
-  double gainHat;      // Δt/(2 c_k A)        (gain = gainHat/S)
-  double invCHat;      // 1/(C·S)
-  double dOverC;       // D/C
-};
-
-inline BurgersStep burgersStep(double dt, double kelvinRate, double invKm, double invTwoCm,
-                               double invTwoCk) {
-  const double r = 0.5 * dt * kelvinRate;  // K_k Δt / (2 C_k)
-  const double invA = 1.0 / (1.0 + r);
-  const double gainHat = dt * invTwoCk * invA;
-  const double cHat = gainHat + invKm + dt * invTwoCm;
-  const double invCHat = 1.0 / cHat;
-  return {(1.0 - r) * invA, 2.0 * r * invA, gainHat, invCHat, (cHat - 2.0 * invKm) * invCHat};
-}
-
-}  // namespace detail
-
 inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& h,
-                                      double dt) const {
+                                      const detail::BurgersStep& c) const {
   if (!(g.overlap > 0.0)) {
     h = ContactHistory{};
     return {};
@@ -177,8 +187,6 @@ inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& 
   }
   const double invScale = parameters_.scaleWithRadii ? 1.0 / scale : 1.0;
   h.flags = 0;
-  const detail::BurgersStep c =
-      detail::burgersStep(dt, kelvinRate_, invKmNormal_, invTwoCmNormal_, invTwoCkNormal_);
 
   // Normal direction, driven by the signed change of overlap (eq. 2.36–2.37).
   const double du = g.overlap - h.overlap;
@@ -197,7 +205,7 @@ inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& 
   const Vec3& n = g.normal;
   rotateIntoTangentPlane(h.shearForce, n);
   rotateIntoTangentPlane(h.shearKelvin, n);
-  const Vec3 dus = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * dt;
+  const Vec3 dus = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * c.dt;
   const Vec3 s0 = -h.shearForce;  // element force (stretch positive); the force on i opposes it
   Vec3 s1 =
       (dus + c.kelvinLoad * h.shearKelvin) * (scale * c.invCHat * invShearFactor_) - c.dOverC * s0;

@@ -21,6 +21,7 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(pairs.size());
   std::visit(
       [&](const auto& law) {
+        const auto step = law.step(dt);  // per-sweep coefficients, hoisted out of the loop
 #pragma omp parallel for schedule(static) if (count > kParallelThreshold)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
           const std::uint32_t i = pairs[k].i, j = pairs[k].j;
@@ -45,7 +46,7 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
           g.sumRadii = sum;
           g.effectiveRadius = r[i] * r[j] / sum;
           g.effectiveMass = massScale * m[i] * m[j] / (m[i] + m[j]);
-          const ContactForce f = law.force(g, history[k], dt);
+          const ContactForce f = law.force(g, history[k], step);
           PairContactResult& out = results[k];
           out.force = f.normal * g.normal + f.tangential;
           out.moment = -g.normal.cross(f.tangential);
@@ -62,6 +63,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(contacts.size());
   std::visit(
       [&](const auto& law) {
+        const auto step = law.step(dt);
 #pragma omp parallel for schedule(static) if (count > kParallelThreshold)
         for (std::ptrdiff_t c = 0; c < count; ++c) {
           const WallCandidate candidate = contacts.candidates()[c];
@@ -99,7 +101,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
             g.sumRadii = 2.0 * radius;  // the wall acts as a mirror particle
             g.effectiveRadius = radius;
             g.effectiveMass = massScale * particles.mass[p];
-            const ContactForce f = law.force(g, slot.history, dt);
+            const ContactForce f = law.force(g, slot.history, step);
             slot.force = f.normal * cp.normal + f.tangential;
             slot.torque = (-arm * cp.normal).cross(f.tangential);
             slot.point = point;

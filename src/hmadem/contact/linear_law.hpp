@@ -43,6 +43,8 @@ class LinearLaw {
   // Stiffness a time step must resolve, for a contact of the given radii sum.
   double maxStiffness(double /*sumRadii*/) const { return kn_; }
 
+  // The per-sweep state the kernels hand to force() (see BurgersLaw::step): here just Δt.
+  double step(double dt) const { return dt; }
   ContactForce force(const ContactGeometry& g, ContactHistory& h, double dt) const {
     const double cn = 2.0 * dampingRatio_ * std::sqrt(g.effectiveMass * kn_);
     const double normalSpeed = g.relativeVelocity.dot(g.normal);  // < 0 when approaching

@@ -19,6 +19,7 @@ SettleDefinition readSettle(io::ScenarioReader& reader) {
       reader.number("output.record_interval_s", Range::positive(), d.recordInterval_s);
   d.snapshotInterval_s =
       reader.number("output.snapshot_interval_s", Range::nonNegative(), d.snapshotInterval_s);
+  d.massScale = reader.number("settle.mass_scale", Range::closed(1.0, 1e4), d.massScale);
   return d;
 }
 
@@ -36,10 +37,35 @@ double referenceEnergy(const Scene& scene) {
   return n * (mass / n) * g * (diameter / n);
 }
 
+// Inertia and weight × S for the settle stage; the destructor puts the scene back.
+class HeavierParticles {
+ public:
+  HeavierParticles(Scene& scene, double scale)
+      : scene_(scene), gravity_(scene.gravity), massScale_(scene.inertialMassScale), dt_(scene.dt) {
+    scene.gravity *= scale;
+    scene.inertialMassScale *= scale;
+    scene.dt *= std::sqrt(scale);  // every mass × S: every √(m/k) × √S
+  }
+  ~HeavierParticles() {
+    scene_.gravity = gravity_;
+    scene_.inertialMassScale = massScale_;
+    scene_.dt = dt_;
+  }
+  HeavierParticles(const HeavierParticles&) = delete;
+  HeavierParticles& operator=(const HeavierParticles&) = delete;
+
+ private:
+  Scene& scene_;
+  Vec3 gravity_;
+  double massScale_;
+  double dt_;
+};
+
 }  // namespace
 
 SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
                     RunOutput& output) {
+  const HeavierParticles heavier(sim.scene(), definition.massScale);
   const Scene& scene = sim.scene();
   const double eRef = referenceEnergy(scene);
   const auto recordEvery = std::max<std::uint64_t>(
@@ -57,8 +83,9 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
   SettleResult result;
   output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));
   output.log().print(
-      "settle: {} particles, dt = {:.4g} s, E_ref = {:.4g} J, criterion KE < {:.3g} E_ref",
-      scene.particles.size(), scene.dt, eRef, definition.kineticEnergyRatio);
+      "settle: {} particles, dt = {:.4g} s, mass and weight x {:.4g}, E_ref = {:.4g} J, criterion "
+      "KE < {:.3g} E_ref",
+      scene.particles.size(), scene.dt, definition.massScale, eRef, definition.kineticEnergyRatio);
   while (true) {
     sim.step();
     const std::uint64_t done = scene.step - startStep;

@@ -3,6 +3,13 @@
 // fallen below `kineticEnergyRatio` × E_ref, where E_ref = N·m̄·g·d̄ is the energy that lifts every
 // particle by one mean diameter (a scale-free measure of "nothing moves any more"), after at
 // least `minTime_s`. A run that reaches `maxTime_s` first stops with a warning in log.txt.
+//
+// `massScale` S > 1 settles with S times heavier particles: inertia and weight both × S. The free
+// fall is unchanged (g stays g), the contacts are in effect S times softer against the weight
+// (overlaps S times larger), and the stable time step is √S times longer, so the pour costs √S
+// times fewer steps. Scaling the inertia alone would not help: the particles would fall √S times
+// more slowly at a √S times longer step. Settling only makes the loose packing the compaction
+// starts from; the scene's gravity, mass scale and time step are restored afterwards.
 
 #include "hmadem/core/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
@@ -17,6 +24,7 @@ struct SettleDefinition {
   double kineticEnergyRatio = 1e-6;
   double recordInterval_s = 0.01;
   double snapshotInterval_s = 0.0;  // 0: a snapshot at the start and at the end only
+  double massScale = 1.0;           // inertia and weight × S while settling (see above)
 };
 
 SettleDefinition readSettle(io::ScenarioReader& reader);

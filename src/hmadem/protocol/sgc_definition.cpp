@@ -46,8 +46,6 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   d.warnKineticToWork =
       reader.number("sgc.warn_kinetic_to_work", Range::open(0.0, 10.0), d.warnKineticToWork);
   d.explicitMassScale = reader.has("engine.inertial_mass_scale");
-  d.settleMassScale =
-      reader.number("sgc.settle_mass_scale", Range::closed(1.0, 1e12), d.settleMassScale);
   if (reader.has("sgc.snapshot_gyrations")) {
     for (double n : reader.numbers("sgc.snapshot_gyrations", Range::closed(0.0, 100000.0), 1)) {
       d.snapshotGyrations.push_back(static_cast<int>(std::lround(n)));

@@ -28,10 +28,8 @@ struct SgcDefinition {
   double warnInertialNumber = 1e-2;
   double warnKineticToWork = 1e-2;
   bool explicitMassScale = false;
-  // Settling under gravity runs with its own (small) mass scale: gravity acts on the true mass, so
-  // a scaled inertia would fall S times more slowly and the kinetic-energy criterion would hold
-  // before the particles had moved. The compaction scale is switched in after settling.
-  double settleMassScale = 1.0;
+  // Settling runs with its own scale, [settle] mass_scale (inertia and weight together, see
+  // settle_stage.hpp); the compaction scale is switched in after settling.
 };
 
 // Reads [sgc] (and records whether [engine] inertial_mass_scale was given). Checks the mold

@@ -55,7 +55,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   reader.finish();  // every key checked before any work starts
   const double compactionScale = sgc.explicitMassScale ? definition.engine.inertialMassScale
                                                        : automaticMassScale(sgc, definition);
-  definition.engine.inertialMassScale = sgc.settleMassScale;
+  definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
   RunOutput output(options.outputDir, options.force, sgcCurveColumns());
   const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();

@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""Runs the Superpave gyratory validation cases of docs/validation/sgc.md and tabulates them.
+
+    scripts/sgc_validation.py OUT [--cases convergence,angles,...] [--jobs 2] [--hmadem PATH]
+
+Every case is a `hmadem run` of a scenario written into OUT/inputs from the repository's mixes
+(examples/mixes), with the specimen resized for this machine (the sizes are in CASES below and in
+the page). A case whose OUT/runs/NAME/summary.json says "done" is not run again, so the script can
+be interrupted and started again. At the end it writes OUT/results.csv (one row per case) and
+OUT/curves.csv (every curve row of every case), which scripts/plot_sgc_validation.py plots.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# Table 4.2 of the founding document (seed-figures.md): Burgers parameters of the mastics.
+BURGERS = {
+    ("superpave", 110): (53.227, 1085.284, 24.711, 5.496),
+    ("superpave", 130): (30.006, 1031.328, 20.505, 4.233),
+    ("superpave", 150): (19.960, 1030.856, 19.255, 3.717),
+    ("sma", 150): (15.996, 652.714, 10.891, 1.898),
+}
+MIX_FILES = {"superpave": "superpave-19.toml", "sma": "sma-19.toml"}
+
+
+def case(name, group, mix="superpave", cutoff=4.75, diameter=100.0, height=50.0, angle=1.25,
+         kinematics="real", temperature=150, gyrations=50, inertial=5e-3, seed=2,
+         snapshots=None, safety=0.2, settle_scale=25.0):
+    return dict(name=name, group=group, mix=mix, cutoff=cutoff, diameter=diameter, height=height,
+                angle=angle, kinematics=kinematics, temperature=temperature, gyrations=gyrations,
+                inertial=inertial, seed=seed, snapshots=snapshots or [0, 8, gyrations],
+                safety=safety, settle_scale=settle_scale)
+
+
+# The small specimen: 100 mm mold, 50 mm at 4 % air voids, Superpave 19 cut at 4.75 mm (about 740
+# particles), 150 °C, 1.25°, real kinematics, 50 gyrations, I = 5e-3.
+CASES = [
+    *[case(f"inertial-{i:g}", "convergence", inertial=i) for i in (2e-2, 1e-2, 5e-3, 2.5e-3, 1.25e-3)],
+    case("inertial-5e-3-safety-0.4", "convergence", safety=0.4),
+    case("inertial-5e-3-settle-scale-1", "convergence", settle_scale=1.0),
+    *[case(f"angle-{a:g}", "angles", angle=a, snapshots=list(range(0, 51)) if a in (0, 1.25) else None)
+      for a in (0.0, 0.25, 1.0, 1.25, 2.0, 3.0)],
+    *[case(f"temperature-{t}", "temperatures", temperature=t) for t in (110, 130, 150)],
+    case("kinematics-seed", "kinematics", kinematics="seed"),
+    case("kinematics-real", "kinematics"),
+    *[case(f"cutoff-{c:g}", "cutoffs", cutoff=c) for c in (9.5, 4.75)],
+    # Table 4.1: both mixes at the document's 2.36 mm cut-off to 208 gyrations (the 2.36 mm point
+    # of the cut-off sweep is the Superpave one).
+    case("table41-superpave", "table41", mix="superpave", cutoff=2.36, gyrations=208, inertial=1e-2,
+         snapshots=[0, 8, 50, 100, 160, 208]),
+    case("table41-sma", "table41", mix="sma", cutoff=2.36, gyrations=208, inertial=1e-2,
+         snapshots=[0, 8, 50, 100, 160, 208]),
+]
+
+
+def write_inputs(c, inputs):
+    with open(os.path.join(ROOT, "examples/mixes", MIX_FILES[c["mix"]])) as f:
+        lines = f.read().split("\n")
+    out = []
+    in_specimen = False
+    for line in lines:
+        if line.startswith("["):
+            in_specimen = line.strip() == "[specimen]"
+        if line.startswith("cutoff_mm"):
+            line = f"cutoff_mm = {c['cutoff']}"
+        if not in_specimen:
+            out.append(line)
+    out += ["[specimen]", 'shape = "cylinder"', f"diameter_mm = {c['diameter']}",
+            f"height_mm = {c['height']}", "air_voids_pct = 4.0", ""]
+    mix = os.path.join(inputs, c["name"] + "-mix.toml")
+    with open(mix, "w") as f:
+        f.write("\n".join(out))
+    e1, eta1, e2, eta2 = BURGERS[(c["mix"], c["temperature"])]
+    scenario = f"""[scenario]
+protocol = "sgc"
+seed = {c['seed']}
+title = "{c['name']}"
+[mold]
+diameter_mm = {c['diameter']}
+height_mm = {2.2 * c['height']}
+[mix]
+file = "{os.path.basename(mix)}"
+[contact]
+law = "burgers"
+[contact.burgers]
+E1_MPa = {e1}
+eta1_MPa_s = {eta1}
+E2_MPa = {e2}
+eta2_MPa_s = {eta2}
+friction_angle_deg = 26.6
+[engine]
+time_step_safety = {c['safety']}
+[settle]
+max_time_s = 1.0
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+mass_scale = {c['settle_scale']}
+[sgc]
+angle_deg = {c['angle']}
+kinematics = "{c['kinematics']}"
+gyrations = {c['gyrations']}
+n_ini = 8
+n_des = {min(100, c['gyrations'])}
+n_max = {c['gyrations']}
+target_inertial_number = {c['inertial']}
+snapshot_gyrations = {c['snapshots']}
+[output]
+record_interval_s = 0.05
+"""
+    path = os.path.join(inputs, c["name"] + ".toml")
+    with open(path, "w") as f:
+        f.write(scenario)
+    return path
+
+
+def finished(run_dir):
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return json.load(f).get("status") == "done"
+    except (OSError, ValueError):
+        return False
+
+
+def run_case(c, args):
+    run_dir = os.path.join(args.out, "runs", c["name"])
+    if finished(run_dir):
+        return c["name"], "kept"
+    scenario = write_inputs(c, os.path.join(args.out, "inputs"))
+    cmd = [args.hmadem, "run", scenario, "-o", run_dir, "--threads", "1", "--force"]
+    with open(os.path.join(args.out, "inputs", c["name"] + ".out"), "w") as log:
+        code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    return c["name"], f"exit {code}"
+
+
+def collect(cases, out):
+    rows, curves = [], []
+    for c in cases:
+        run_dir = os.path.join(out, "runs", c["name"])
+        if not finished(run_dir):
+            continue
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            s = json.load(f)
+        with open(os.path.join(run_dir, "curve.csv")) as f:
+            curve = list(csv.DictReader(f))
+        for r in curve:
+            curves.append({"case": c["name"], **r})
+        first, last = curve[0], curve[-1]
+        at50 = next((r for r in curve if int(float(r["cycle"])) == 50), last)
+        rows.append({
+            "case": c["name"], "group": c["group"], "mix": c["mix"], "cutoff_mm": c["cutoff"],
+            "angle_deg": c["angle"], "kinematics": c["kinematics"],
+            "temperature_C": c["temperature"], "target_inertial_number": c["inertial"],
+            "time_step_safety": c["safety"], "settle_mass_scale": c["settle_scale"],
+            "particles": s["particles"], "gyrations": last["cycle"],
+            "mass_scale": s["quasi_static"]["inertial_mass_scale"],
+            "time_step_s": s["time_step_s"],
+            "height_0_mm": first["height_mm"], "height_50_mm": at50["height_mm"],
+            "height_final_mm": last["height_mm"],
+            "air_voids_50_pct": at50["air_voids_pct"], "air_voids_final_pct": last["air_voids_pct"],
+            "air_voids_particles_final_pct": last["air_voids_particles_pct"],
+            "max_inertial_number": s["quasi_static"]["max_inertial_number"],
+            "max_kinetic_to_work": s["quasi_static"]["max_kinetic_to_work"],
+            "quasi_static_warnings": s["quasi_static"]["warnings"],
+            "wall_seconds": s["wall_seconds"],
+        })
+    for name, table in (("results.csv", rows), ("curves.csv", curves)):
+        if not table:
+            continue
+        keys = list(dict.fromkeys(k for r in table for k in r))
+        with open(os.path.join(out, name), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=keys)
+            w.writeheader()
+            w.writerows(table)
+    return rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("out")
+    parser.add_argument("--cases", default="all",
+                        help="comma-separated groups or case names (default all)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--hmadem", default=os.path.join(ROOT, "build/release/app/hmadem"))
+    args = parser.parse_args()
+    wanted = set(args.cases.split(","))
+    cases = [c for c in CASES if "all" in wanted or c["group"] in wanted or c["name"] in wanted]
+    if not cases:
+        sys.exit(f"sgc_validation: no case matches {args.cases!r}")
+    os.makedirs(os.path.join(args.out, "inputs"), exist_ok=True)
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        for name, status in pool.map(lambda c: run_case(c, args), cases):
+            print(f"{name}: {status}", flush=True)
+    rows = collect(CASES, args.out)
+    print(f"{len(rows)} finished cases in {os.path.join(args.out, 'results.csv')}")
+
+
+if __name__ == "__main__":
+    main()
