@@ -19,5 +19,6 @@ void addMixCommand(CLI::App& root, CommandRunner& runner);
 void addFitBurgersCommand(CLI::App& root, CommandRunner& runner);
 void addVoidsCommand(CLI::App& root, CommandRunner& runner);
 void addVerifyContactCommand(CLI::App& root, CommandRunner& runner);
+void addStudyCommand(CLI::App& root, CommandRunner& runner);
 
 }  // namespace hmadem::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   hmadem::app::addFitBurgersCommand(root, runner);
   hmadem::app::addVoidsCommand(root, runner);
   hmadem::app::addVerifyContactCommand(root, runner);
+  hmadem::app::addStudyCommand(root, runner);
 
   try {
     root.parse(argc, argv);

@@ -17,9 +17,9 @@
 #include "commands.hpp"
 #include "hmadem/analysis/air_void_distribution.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/io/csv_reader.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/io/svg_plot.hpp"
+#include "hmadem/study/run_folder.hpp"
 
 namespace hmadem::app {
 namespace {
@@ -51,114 +51,19 @@ struct VoidsInput {
   std::string outputDir;
 };
 
-double requireNumber(const json& object, const std::string& key, const std::string& file) {
-  if (!object.contains(key) || !object[key].is_number()) {
-    throw InputError({file, "specimen." + key, std::nullopt, "a number"},
-                     "missing or not a number");
-  }
-  return object[key].get<double>();
-}
-
-struct SnapshotRow {
-  double height_mm = 0.0;
-  std::string specimen;  // file name inside snapshots/
-};
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) {
-    const auto first = field.find_first_not_of(" \t\r");
-    const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-  }
-  return fields;
-}
-
-// snapshots/index.csv (columns index, time_s, cycle, height_mm, vtp, specimen). CsvTable reads
-// numbers only, and two of these columns are file names.
-SnapshotRow readSnapshotRow(const std::string& path, int snapshot) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, "--snapshot", std::nullopt, "a readable file"}, "cannot open");
-  std::string line;
-  std::vector<std::string> header;
-  int lineNumber = 0;
-  std::size_t indexCol = 0, heightCol = 0, specimenCol = 0;
-  while (std::getline(in, line)) {
-    ++lineNumber;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const auto fields = splitCsvLine(line);
-    if (header.empty()) {
-      header = fields;
-      const auto find = [&](const std::string& name) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end()) {
-          throw InputError({path, name, lineNumber, "a column named '" + name + "'"},
-                           "column missing");
-        }
-        return static_cast<std::size_t>(it - header.begin());
-      };
-      indexCol = find("index");
-      heightCol = find("height_mm");
-      specimenCol = find("specimen");
-      continue;
-    }
-    if (fields.size() != header.size()) {
-      throw InputError({path, "", lineNumber, std::to_string(header.size()) + " fields"},
-                       "row has " + std::to_string(fields.size()));
-    }
-    if (fields[indexCol] != std::to_string(snapshot)) continue;
-    SnapshotRow row;
-    try {
-      row.height_mm = std::stod(fields[heightCol]);
-    } catch (const std::exception&) {
-      throw InputError({path, "height_mm", lineNumber, "a number"},
-                       "is '" + fields[heightCol] + "'");
-    }
-    row.specimen = fields[specimenCol];
-    return row;
-  }
-  throw InputError({path, "--snapshot", std::nullopt, "an index listed in index.csv"},
-                   "no snapshot " + std::to_string(snapshot));
-}
-
 // The run-folder contract (issue 7): summary.json's `specimen` object gives the bounds and ratios;
 // the final specimen.csv, or snapshot K's specimen from snapshots/index.csv with its height.
 VoidsInput fromRunDir(const VoidsOptions& o) {
-  const fs::path run(o.runDir);
-  const std::string summaryPath = (run / "summary.json").string();
-  const json summary = io::readJsonFile(summaryPath);
-  if (!summary.contains("specimen") || !summary["specimen"].is_object()) {
-    throw InputError({summaryPath, "specimen", std::nullopt, "an object"}, "missing");
-  }
-  const json& s = summary["specimen"];
-  const std::string shape = s.value("shape", "");
+  const study::RunFolderSpecimen run = study::readRunFolder(o.runDir, o.snapshot);
   VoidsInput in;
-  if (shape == "cylinder") {
-    in.bounds.shape = SpecimenShape::cylinder;
-    in.bounds.diameter_m = requireNumber(s, "diameter_mm", summaryPath) * kMm;
-  } else if (shape == "box") {
-    in.bounds.shape = SpecimenShape::box;
-    in.bounds.length_m = requireNumber(s, "length_mm", summaryPath) * kMm;
-    in.bounds.width_m = requireNumber(s, "width_mm", summaryPath) * kMm;
-  } else {
-    throw InputError({summaryPath, "specimen.shape", std::nullopt, "\"cylinder\" or \"box\""},
-                     "is '" + shape + "'");
-  }
-  in.bounds.bottom_m = requireNumber(s, "bottom_mm", summaryPath) * kMm;
-  in.bounds.height_m = requireNumber(s, "height_mm", summaryPath) * kMm;
-  in.fineToCoarse = requireNumber(s, "fine_to_coarse", summaryPath);
-  in.binderToCoarse = requireNumber(s, "binder_to_coarse", summaryPath);
-  in.specimenCsv = (run / "specimen.csv").string();
-  in.outputDir = o.runDir;
-  if (o.snapshot >= 0) {
-    const SnapshotRow snap =
-        readSnapshotRow((run / "snapshots" / "index.csv").string(), o.snapshot);
-    in.bounds.height_m = snap.height_mm * kMm;
-    in.specimenCsv = (run / "snapshots" / snap.specimen).string();
-    in.outputDir = (run / ("voids_snapshot_" + std::to_string(o.snapshot))).string();
-  }
+  in.specimenCsv = run.specimenCsv;
+  in.bounds = run.bounds;
+  in.fineToCoarse = run.fineToCoarse;
+  in.binderToCoarse = run.binderToCoarse;
+  in.outputDir =
+      o.snapshot >= 0
+          ? (fs::path(o.runDir) / ("voids_snapshot_" + std::to_string(o.snapshot))).string()
+          : o.runDir;
   return in;
 }
 
@@ -186,23 +91,6 @@ VoidsInput fromFlags(const VoidsOptions& o) {
     throw InputError({"", "-o", std::nullopt, "an output folder"}, "missing");
   in.outputDir = o.outputDir;
   return in;
-}
-
-std::vector<analysis::SphereParticle> readSpecimen(const std::string& path) {
-  const io::CsvTable table = io::CsvTable::read(path);
-  const auto& x = table.column("x_mm");
-  const auto& y = table.column("y_mm");
-  const auto& z = table.column("z_mm");
-  const auto& r = table.column("radius_mm");
-  std::vector<analysis::SphereParticle> particles;
-  particles.reserve(table.rows());
-  for (std::size_t i = 0; i < table.rows(); ++i) {
-    if (!(r[i] > 0.0)) {
-      throw InputError({path, "radius_mm", table.lineOf(i), "> 0"}, fmt::format("is {:g}", r[i]));
-    }
-    particles.push_back({Vec3(x[i], y[i], z[i]) * kMm, r[i] * kMm});
-  }
-  return particles;
 }
 
 json percents(const std::vector<analysis::AirVoidPiece>& pieces) {
@@ -328,7 +216,7 @@ ExitCode runVoids(const VoidsOptions& o) {
     throw InputError({(out / "voids.json").string(), "-o", std::nullopt, "--force to overwrite"},
                      "output exists");
   }
-  const auto particles = readSpecimen(in.specimenCsv);
+  const auto particles = study::readSpecimenCsv(in.specimenCsv);
   const auto d = analysis::airVoidDistribution(particles, in.bounds, parameters);
   fs::create_directories(out);
   io::writeJsonFile((out / "voids.json").string(), report(d, in, o));

@@ -27,3 +27,13 @@ hmadem_library(io DIRS io DEPENDS hmadem_engine tomlplusplus::tomlplusplus nlohm
 # Protocols and studies tie everything together.
 hmadem_library(protocol DIRS protocol study
                DEPENDS hmadem_engine hmadem_io hmadem_mix hmadem_analysis hmadem_rheology)
+
+# Studies across machines (`mpirun hmadem study`) when Open MPI is installed (libopenmpi-dev);
+# without it a study runs on one machine.
+# Only the C API is used (from C++): the deprecated C++ bindings are skipped.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(hmadem_protocol PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hmadem_protocol PUBLIC HMADEM_HAVE_MPI=1)
+endif()

@@ -67,7 +67,19 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
     throw InputError(reader.context("mix.file", "a mix file (path relative to the scenario)"),
                      "no such file: " + resolved.string());
   }
-  const mix::Mix mixFile = mix::readMixFile(resolved.string());
+  mix::Mix mixFile = mix::readMixFile(resolved.string());
+  // Studies change the cut-off and the specimen height of one mix file from the scenario
+  // (`--set mix.cutoff_mm=9.5`, issue 7) instead of copying the file per specimen.
+  if (reader.has("mix.cutoff_mm")) {
+    const auto& g = mixFile.design.gradation;
+    mixFile.design.cutoff_mm =
+        reader.number("mix.cutoff_mm", Range::closedOpen(g.smallestSieve_mm(), g.maximumSize_mm()));
+  }
+  if (mixFile.specimen && reader.has("mix.specimen_height_mm")) {
+    mixFile.specimen->height_m =
+        reader.number("mix.specimen_height_mm", Range::closed(1.0, 5000.0)) * units::mm;
+    mixFile.specimen->mass_kg.reset();
+  }
   if (!mixFile.specimen) {
     throw InputError(reader.context("mix.file", "a mix file with a [specimen] table"),
                      resolved.string() + " says nothing about the specimen (mass_g or height_mm)");

@@ -1,0 +1,161 @@
+#include "hmadem/study/run_study.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/io/summary_json.hpp"
+#include "hmadem/study/correlation_report.hpp"
+#include "hmadem/study/rank_group.hpp"
+#include "hmadem/study/specimen_runner.hpp"
+#include "hmadem/study/specimen_take.hpp"
+#include "hmadem/study/study_folder.hpp"
+#include "hmadem/study/study_table.hpp"
+
+namespace hmadem::study {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+void writeText(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw InputError({path, "-o", std::nullopt, "a writable folder"}, "cannot write");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+}
+
+// Analyses a finished run in its temporary folder and renames it; a run that did not finish
+// keeps its .tmp folder for inspection.
+void finishSpecimen(SpecimenRunResult& r, const StudyPlan& plan, const std::string& dir) {
+  const SpecimenSpec& spec = *r.spec;
+  const std::string tmp = specimenTmpDir(dir, spec);
+  if (r.exitCode != 0) return;
+  try {
+    const auto summary = io::readJsonFile((fs::path(tmp) / "summary.json").string());
+    if (summary.value("status", "") != "done") {
+      r.exitCode = 1;
+      r.message = "summary.json status is " + summary.value("status", std::string("missing"));
+      return;
+    }
+    const TakenSpecimen taken = takeSpecimen(tmp, plan);
+    io::writeJsonFile((fs::path(tmp) / "voids.json").string(), takenJson(taken, plan));
+    fs::rename(tmp, specimenDir(dir, spec));
+  } catch (const std::exception& e) {
+    r.exitCode = 1;
+    r.message = e.what();
+  }
+}
+
+void aggregate(const StudyPlan& plan, const std::vector<SpecimenSpec>& specimens,
+               const std::string& dir) {
+  std::vector<StudyRow> rows;
+  std::vector<SpecimenOutcome> outcomes;
+  for (const auto& spec : specimens) {
+    StudyRow row{&spec, "missing", std::nullopt, std::nullopt};
+    const fs::path folder = specimenDir(dir, spec);
+    if (specimenFinished(folder.string())) {
+      row.status = "done";
+      row.voids = io::readJsonFile((folder / "voids.json").string());
+      row.summary = io::readJsonFile((folder / "summary.json").string());
+      outcomes.push_back({spec.row->id, spec.codes, (*row.voids)["hi_vertical"].get<double>(),
+                          (*row.voids)["hi_lateral"].get<double>()});
+    } else if (fs::exists(specimenTmpDir(dir, spec))) {
+      row.status = "failed";
+    }
+    rows.push_back(std::move(row));
+  }
+  writeText((fs::path(dir) / "study.csv").string(), studyCsv(plan, rows));
+  const auto reports = correlationReports(plan, outcomes);
+  io::writeJsonFile((fs::path(dir) / "correlations.json").string(), correlationsJson(reports));
+  writeText((fs::path(dir) / "correlations.csv").string(), correlationsCsv(reports));
+  writeText((fs::path(dir) / "correlations.md").string(), correlationsMarkdown(reports));
+  fmt::print(
+      "study: {} of {} specimens done; wrote {}/study.csv and correlations.{{csv,json,md}}\n",
+      outcomes.size(), specimens.size(), dir);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int runStudy(const StudyOptions& options) {
+  const StudyPlan plan = readStudyPlan(options.planFile);
+  const std::vector<SpecimenSpec> specimens = expandSpecimens(plan);
+  const std::string planText = readWholeFile(options.planFile);
+  const std::string baseText = readWholeFile(plan.baseScenario);
+
+  RankGroup ranks;
+  std::string error;
+  if (ranks.rank() == 0) {
+    try {
+      prepareStudyFolder(options.outputDir, planText, baseText, {options.resume, options.force});
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+  }
+  error = ranks.broadcast(error);
+  if (!error.empty()) {
+    if (ranks.rank() == 0) throw InputError(error);
+    return 2;
+  }
+
+  // This rank's share: specimen k belongs to rank k % size; finished ones are skipped.
+  std::vector<const SpecimenSpec*> todo;
+  std::size_t mine = 0;
+  for (const auto& s : specimens) {
+    if (static_cast<int>(s.number % static_cast<std::size_t>(ranks.size())) != ranks.rank())
+      continue;
+    ++mine;
+    if (!specimenFinished(specimenDir(options.outputDir, s))) todo.push_back(&s);
+  }
+  SpecimenRunSettings settings;
+  settings.executable = options.executable;
+  settings.studyDir = options.outputDir;
+  settings.jobs = options.jobs > 0 ? options.jobs
+                  : ranks.usesMpi()
+                      ? 1
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string who =
+      ranks.usesMpi() ? fmt::format("rank {}/{}: ", ranks.rank(), ranks.size()) : "";
+  fmt::print("study: {}{} specimens ({} already finished), {} to run, {} at a time; base {}\n", who,
+             mine, mine - todo.size(), todo.size(), settings.jobs, plan.baseScenario);
+  std::fflush(stdout);
+  const auto start = Clock::now();
+  std::size_t finished = 0, failed = 0;
+  runSpecimens(plan, todo, settings, [&](SpecimenRunResult& r) {
+    finishSpecimen(r, plan, options.outputDir);
+    ++finished;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double eta =
+        elapsed / static_cast<double>(finished) * static_cast<double>(todo.size() - finished);
+    if (r.exitCode == 0) {
+      const auto v = io::readJsonFile(
+          (fs::path(specimenDir(options.outputDir, *r.spec)) / "voids.json").string());
+      fmt::print(
+          "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
+          "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",
+          who, finished, todo.size(), r.spec->name, r.wall_seconds,
+          v["air_voids_pct"].get<double>(), v["cycle"].get<double>(),
+          v["hi_vertical"].get<double>(), v["hi_lateral"].get<double>(), eta);
+    } else {
+      ++failed;
+      fmt::print("study: {}[{}/{}] {} FAILED (exit {}): {}; log {}/logs/{}.txt\n", who, finished,
+                 todo.size(), r.spec->name, r.exitCode, r.message, options.outputDir, r.spec->name);
+    }
+    std::fflush(stdout);
+  });
+  ranks.barrier();
+  if (ranks.rank() == 0) aggregate(plan, specimens, options.outputDir);
+  // Every rank answers for its own specimens; rank 0 for the whole study.
+  bool allDone = true;
+  if (ranks.rank() == 0) {
+    for (const auto& s : specimens)
+      allDone = allDone && specimenFinished(specimenDir(options.outputDir, s));
+  }
+  return failed > 0 || !allDone ? 1 : 0;
+}
+
+}  // namespace hmadem::study

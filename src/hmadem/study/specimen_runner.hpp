@@ -1,0 +1,44 @@
+#pragma once
+// Runs the specimens of a study as independent processes: `hmadem run BASE -o DIR --threads 1
+// --force --set ...` of this same program, up to `jobs` at a time. Each run writes into
+// specimens/<name>.tmp; only a finished run (summary.json status "done") with its voids.json is
+// renamed to specimens/<name>, so an interrupted study never leaves a half-written specimen that
+// looks finished.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hmadem/study/study_plan.hpp"
+
+namespace hmadem::study {
+
+struct SpecimenRunSettings {
+  std::string executable;  // this program (/proc/self/exe)
+  std::string studyDir;
+  int jobs = 1;
+};
+
+struct SpecimenRunResult {
+  const SpecimenSpec* spec = nullptr;
+  int exitCode = 0;  // of `hmadem run`; -1 when it could not start or was killed
+  double wall_seconds = 0.0;
+  std::string message;  // why it failed
+};
+
+// The final and temporary folders of a specimen.
+std::string specimenDir(const std::string& studyDir, const SpecimenSpec& spec);
+std::string specimenTmpDir(const std::string& studyDir, const SpecimenSpec& spec);
+
+// The command line of one specimen's run (without the program name).
+std::vector<std::string> runArguments(const StudyPlan& plan, const SpecimenSpec& spec,
+                                      const std::string& outputDir);
+
+// Runs `specimens` (jobs at a time), calls `finish` in this process when one ends (to analyse it
+// and rename its folder) and `report` after that. Returns the results in the order they ended.
+std::vector<SpecimenRunResult> runSpecimens(const StudyPlan& plan,
+                                            const std::vector<const SpecimenSpec*>& specimens,
+                                            const SpecimenRunSettings& settings,
+                                            const std::function<void(SpecimenRunResult&)>& finish);
+
+}  // namespace hmadem::study
