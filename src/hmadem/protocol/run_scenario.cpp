@@ -8,10 +8,12 @@
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/protocol/kneading_protocol.hpp"
 #include "hmadem/protocol/run_report.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_protocol.hpp"
+#include "hmadem/protocol/vibratory_protocol.hpp"
 
 namespace hmadem::protocol {
 namespace {
@@ -80,10 +82,13 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
 int runScenario(const RunOptions& options) {
   io::ScenarioReader reader = io::ScenarioReader::fromFile(options.scenarioFile, options.overrides);
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  const std::string protocol = reader.choice("scenario.protocol", {"settle", "sgc"});
+  const std::string protocol =
+      reader.choice("scenario.protocol", {"settle", "sgc", "vibratory", "kneading"});
   reader.text("scenario.title", "");
   if (protocol == "settle") return runSettle(reader, options);
   if (protocol == "sgc") return runSgc(reader, options);
+  if (protocol == "vibratory") return runVibratory(reader, options);
+  if (protocol == "kneading") return runKneading(reader, options);
   return 2;
 }
 

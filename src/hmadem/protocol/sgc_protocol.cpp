@@ -8,6 +8,7 @@
 #include "hmadem/analysis/sphere_volumes.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
 
@@ -29,15 +30,6 @@ double moldTilt(const Scene& scene) {
   return std::acos(std::clamp(axis.z(), -1.0, 1.0));
 }
 
-// Power the walls put into the particles (W): a wall feels `force`, so it pushes with −force.
-double wallPower(const Scene& scene) {
-  double power = 0.0;
-  for (const Wall& wall : scene.walls) {
-    power -= wall.force.dot(wall.velocity) + wall.torque.dot(wall.angularVelocity);
-  }
-  return power;
-}
-
 // Air voids from the particle volumes between the platens (exact sphere caps cut at both
 // platens), over the specimen's true volume: a horizontal section of the tilted mold is an
 // ellipse of area A / cos θ. The document's tilted plate passes through the axis at the height,
@@ -53,33 +45,6 @@ double particleVoidsPct(const Scene& scene, const SgcFrame& frame, double height
   }
   const double area = real ? frame.area_m2 / std::cos(moldTilt(scene)) : frame.area_m2;
   return airVoidsPct(volume, area, height_m, frame.ratios);
-}
-
-// Mean pressure over a window of steps, ended when within the tolerance of the target.
-bool preload(Simulation& sim, const control::ServoPlate& servo, const SgcDefinition& sgc,
-             double& time_s) {
-  Scene& scene = sim.scene();
-  const double start = scene.time;
-  const double target = sgc.servo.pressure_kPa * units::kPa;
-  const auto window = std::max<std::uint64_t>(
-      20, static_cast<std::uint64_t>(0.02 * sgc.gyration.period_s() / scene.dt));
-  double sum = 0.0;
-  std::uint64_t n = 0;
-  while (scene.time - start < sgc.preloadMaxTime_s) {
-    sim.step();
-    sum += servo.pressure_Pa(scene);
-    if (++n < window) continue;
-    sim.checkFinite();
-    const double mean = sum / static_cast<double>(n);
-    sum = 0.0;
-    n = 0;
-    if (std::abs(mean - target) <= sgc.preloadTolerance * target) {
-      time_s = scene.time - start;
-      return true;
-    }
-  }
-  time_s = scene.time - start;
-  return false;
 }
 
 }  // namespace
@@ -107,7 +72,12 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
   const control::ServoPlate servo(kTopPlaten, sgc.servo);
   sim.addWallDriver(servo);
   SgcResult result;
-  result.preloaded = preload(sim, servo, sgc, result.preload_time_s);
+  PreloadSettings preload;
+  preload.target_Pa = sgc.servo.pressure_kPa * units::kPa;
+  preload.window_s = 0.02 * sgc.gyration.period_s();
+  preload.tolerance = sgc.preloadTolerance;
+  preload.maxTime_s = sgc.preloadMaxTime_s;
+  result.preloaded = preloadServo(sim, servo, preload, result.preload_time_s);
   output.log().print("sgc: platen placed at {:.2f} mm, preload {} after {:.3g} s ({:.1f} kPa)",
                      units::toMm(top), result.preloaded ? "reached" : "NOT reached",
                      result.preload_time_s, units::toKPa(servo.pressure_Pa(scene)));

@@ -1,0 +1,44 @@
+#include "hmadem/control/kneading_row.hpp"
+
+#include <utility>
+
+#include "hmadem/control/servo_plate.hpp"
+
+namespace hmadem::control {
+
+KneadingRow::KneadingRow(std::vector<KneadingPlate> plates, KneadingRowParameters parameters)
+    : plates_(std::move(plates)), parameters_(parameters) {
+  parameters_.wheel.plates = static_cast<int>(plates_.size());
+}
+
+double KneadingRow::targetLoad_N(int plate, double time_s) const {
+  if (time_s < parameters_.wheel.startTime_s) return parameters_.seatLoad_N;
+  return parameters_.wheel.plateUnderWheel(time_s) == plate ? parameters_.wheelLoad_N
+                                                            : parameters_.restLoad_N;
+}
+
+double KneadingRow::load_N(const Scene& scene, int plate) const {
+  return scene.walls[plates_[static_cast<std::size_t>(plate)].face].force.z();
+}
+
+double KneadingRow::height_m(const Scene& scene, int plate) const {
+  return scene.walls[plates_[static_cast<std::size_t>(plate)].face].pose.position.z();
+}
+
+void KneadingRow::operator()(Scene& scene) const {
+  for (std::size_t i = 0; i < plates_.size(); ++i) {
+    ServoPlateParameters servo;
+    servo.area_m2 = parameters_.plateArea_m2;
+    servo.pressure_kPa = targetLoad_N(static_cast<int>(i), scene.time) / servo.area_m2 / 1e3;
+    servo.gain = parameters_.gain;
+    servo.maxSpeed_mm_s = parameters_.maxSpeed_mm_s;
+    ServoPlate(plates_[i].face, servo)(scene);
+    const Vec3 velocity = scene.walls[plates_[i].face].velocity;
+    for (std::size_t side : plates_[i].sides) {
+      scene.walls[side].velocity = velocity;
+      scene.walls[side].angularVelocity.setZero();
+    }
+  }
+}
+
+}  // namespace hmadem::control

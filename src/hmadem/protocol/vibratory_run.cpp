@@ -1,0 +1,135 @@
+// `hmadem run` for protocol "vibratory": scene from the scenario, settle under gravity (its own
+// curve in settle/), then compactVibratory, then summary.json with the contract keys, the force
+// function used, the air voids at the end and the `specimen` object `hmadem voids` reads.
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/core/units.hpp"
+#include "hmadem/io/summary_json.hpp"
+#include "hmadem/motion/time_step.hpp"
+#include "hmadem/protocol/run_report.hpp"
+#include "hmadem/protocol/settle_stage.hpp"
+#include "hmadem/protocol/vibratory_protocol.hpp"
+
+namespace hmadem::protocol {
+namespace {
+
+// Out of line: g++ 12 warns (maybe-uninitialized) when it inlines this next to the try block.
+[[gnu::noinline]] nlohmann::json settleSummary(const SettleResult& s) {
+  return {{"settled", s.settled},
+          {"time_s", s.time_s},
+          {"kinetic_energy_ratio", s.kineticEnergyRatio},
+          {"height_mm", units::toMm(s.height_m)}};
+}
+
+}  // namespace
+
+int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
+  SceneDefinition definition = readSceneDefinition(reader);
+  const SettleDefinition settleDefinition = readSettle(reader);
+  const VibratoryDefinition vibratory = readVibratory(reader, definition);
+  reader.finish();  // every key checked before any work starts
+  definition.engine.inertialMassScale = vibratory.settleMassScale;
+
+  RunOutput output(options.outputDir, options.force, vibratoryCurveColumns());
+  const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
+  RunOutput settleOutput(settleDir, false, {});
+  output.log().print("hmadem run {} (protocol vibratory, seed {}, {} threads)",
+                     options.scenarioFile, definition.seed, omp_get_max_threads());
+  const double area = definition.mold.crossSection_m2();
+  output.log().print(
+      "vibratory: static {:.2f} kPa ({:.1f} N), vibration {:.1f} N ({}), {:.4g} vpm, head {:.3g} "
+      "kg, mass scale {:.4g}",
+      vibratory.staticPressure_kPa, vibratory.staticPressure_kPa * units::kPa * area,
+      vibratory.amplitude_N(),
+      vibratory.vibrationForce_N > 0.0
+          ? std::string("given")
+          : fmt::format("setting {} x {} vibrators", vibratory.eccentricSetting,
+                        vibratory.vibrators),
+      vibratory.speed_vpm, vibratory.headMass_kg, vibratory.massScale);
+  Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  SpecimenFrame frame;
+  frame.area_m2 = area;
+  frame.bottomWall = 0;
+  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  VibratoryFrame vibratoryFrame;
+  vibratoryFrame.ratios = frame.ratios;
+  vibratoryFrame.area_m2 = area;
+
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json extra = nlohmann::json::object();
+  int code = 0;
+  SettleResult settled{false, 0.0, 0.0, 0.0};
+  VibratoryResult result;
+  try {
+    settled = settle(sim, settleDefinition, frame, settleOutput);
+    Scene& scene = sim.scene();
+    scene.inertialMassScale = vibratory.massScale;
+    scene.dt = definition.engine.timeStep_s > 0.0
+                   ? definition.engine.timeStep_s
+                   : criticalTimeStep(scene, definition.engine.timeStepSafety);
+    output.log().print(
+        "vibratory: settled in {:.3g} s; compaction with mass scale {:.4g}, dt = {:.4g} s ({:.0f} "
+        "steps per vibration cycle)",
+        settled.time_s, vibratory.massScale, scene.dt, 1.0 / (vibratory.frequency_Hz() * scene.dt));
+    result = compactVibratory(sim, vibratory, vibratoryFrame, output);
+  } catch (const InstabilityError& e) {
+    code = reportInstability(e, output, extra);
+  }
+  const Scene& scene = sim.scene();
+  const VibrationState last = result.curve.empty() ? VibrationState{} : result.curve.back();
+  output.snapshot(scene, last.cycle, last.height_mm);
+  output.writeSpecimen(scene);
+  output.progress().finish();
+
+  io::RunSummary summary;
+  summary.protocol = "vibratory";
+  summary.particles = static_cast<std::int64_t>(scene.particles.size());
+  summary.steps = static_cast<std::int64_t>(scene.step);
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.final = {last.height_mm, last.air_voids_pct, 100.0 - last.air_voids_pct, last.cycle};
+  nlohmann::json json = io::toJson(summary);
+  json.update(extra);
+  if (!json.contains("status")) json["status"] = "done";
+  json["stop_reason"] = result.stopReason;
+  json["final"]["pressure_kPa"] = last.pressure_kPa;
+  json["final"]["time_s"] = last.cycle / vibratory.frequency_Hz();
+  json["start"] = result.curve.empty()
+                      ? nlohmann::json(nullptr)
+                      : nlohmann::json{{"height_mm", result.curve.front().height_mm},
+                                       {"air_voids_pct", result.curve.front().air_voids_pct}};
+  json["vibratory"] = {{"static_pressure_kPa", vibratory.staticPressure_kPa},
+                       {"static_force_N", vibratory.staticPressure_kPa * units::kPa * area},
+                       {"eccentric_setting", vibratory.eccentricSetting},
+                       {"vibrators", vibratory.vibrators},
+                       {"vibration_force_N", vibratory.amplitude_N()},
+                       {"speed_vpm", vibratory.speed_vpm},
+                       {"frequency_Hz", vibratory.frequency_Hz()},
+                       {"head_mass_kg", vibratory.headMass_kg},
+                       {"head_weight", vibratory.headWeight},
+                       {"time_s", vibratory.time_s},
+                       {"preloaded", result.preloaded},
+                       {"preload_time_s", result.preload_time_s}};
+  json["inertial_mass_scale"] = scene.inertialMassScale;
+  json["settle"] = settleSummary(settled);
+  json["time_step_s"] = scene.dt;
+  json["simulated_time_s"] = scene.time;
+  json["threads"] = omp_get_max_threads();
+  json["seed"] = definition.seed;
+  json["specimen"] = specimenJson(definition.mold, last.height_mm, frame.ratios);
+  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
+  json["neighbour_builds"] = sim.neighborGrid().builds();
+  io::writeJsonFile(output.dir().file("summary.json"), json);
+  output.log().print(
+      "done: {} steps in {:.3g} s, {:.4g} cycles, height {:.2f} mm, air voids {:.2f} %",
+      summary.steps, summary.wall_seconds, last.cycle, last.height_mm, last.air_voids_pct);
+  return code;
+}
+
+}  // namespace hmadem::protocol

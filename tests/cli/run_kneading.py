@@ -1,0 +1,140 @@
+"""`hmadem run` on a small APA linear kneading compaction (protocol "kneading", chapter 6 of the
+founding document): the SMA 19 mix cut at 12.5 mm in the 305 x 100 mm box (a few hundred
+particles), Burgers contacts, density scaling 25, wheel speed setting 50 (0.6 s per cycle) at
+600 kPa under the plate, 4 passes. Checks the output contract, one curve row per pass at the
+table 6.1 pass period, densification, the wheel load carried by the plates, eq. 4-1 from the
+mean plate height, the summary, and that bad values exit with code 2 naming the key."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+hmadem, source = sys.argv[1], sys.argv[2]
+failures = []
+checks = [0]
+
+
+def check(condition, what):
+    checks[0] += 1
+    if not condition:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+with open(os.path.join(source, "examples/mixes/sma-19.toml")) as f:
+    mix = f.read()
+assert "cutoff_mm = 2.36" in mix
+with open("mix.toml", "w") as f:
+    f.write(mix.replace("cutoff_mm = 2.36", "cutoff_mm = 12.5"))
+
+SCENARIO = """
+[scenario]
+protocol = "kneading"
+seed = 4
+[mold]
+shape = "box"
+length_mm = 305.0
+width_mm = 100.0
+height_mm = 75.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "burgers"
+[engine]
+inertial_mass_scale = 25.0
+[settle]
+max_time_s = 0.4
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+[kneading]
+speed_setting = 50
+plate_pressure_kPa = 600.0
+passes = 4
+seat_time_s = 0.05
+"""
+
+
+def write(name, text):
+    with open(name, "w") as f:
+        f.write(text)
+    return name
+
+
+def run(*args):
+    return subprocess.run([hmadem, *args], capture_output=True, text=True, timeout=600)
+
+
+scenario = write("knead.toml", SCENARIO)
+subprocess.run(["rm", "-rf", "out"])
+r = run("run", scenario, "-o", "out", "--threads", "2")
+check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
+
+for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv",
+             "settle/curve.csv"]:
+    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
+with open("out/curve.csv") as f:
+    rows = list(csv.DictReader(f))
+for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
+               "kinetic_energy_J", "height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate"]:
+    check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+passes = [float(row["cycle"]) for row in rows]
+check(passes == [0, 1, 2, 3, 4], f"one row per pass 0..4 ({passes})")
+summary = json.load(open("out/summary.json")) if os.path.isfile("out/summary.json") else {}
+dt = summary.get("time_step_s", 1.0)
+times = [float(row["time_s"]) for row in rows]
+# Speed setting 50: 0.6 s per cycle (table 6.1), a pass is half of it.
+check(all(abs((b - a) - 0.3) <= dt + 1e-9 for a, b in zip(times, times[1:])), f"rows 0.3 s apart ({times})")
+heights = [float(row["height_mm"]) for row in rows]
+check(len(heights) == 5 and heights[-1] < heights[0] - 0.2,
+      f"the specimen densifies by more than 0.2 mm ({heights})")
+check(all(b <= a + 0.5 for a, b in zip(heights, heights[1:])), f"mean plate height never rises by more than 0.5 mm ({heights})")
+voids = [float(row["air_voids_pct"]) for row in rows]
+check(voids[-1] < voids[0], f"air voids fall ({voids})")
+for row in rows[1:]:
+    p = float(row["pressure_kPa"])
+    # The servo brings each plate to the wheel load in a fraction of its 19 ms under the wheel.
+    check(abs(p - 600.0) < 0.25 * 600.0, f"pass {row['cycle']}: mean pressure under the wheel within 25 % of 600 kPa ({p})")
+    check(abs(float(row["wheel_load_N"]) - p * 1e3 * 0.01905 * 0.1) < 1e-6 * p, "wheel load = pressure x plate area")
+    check(float(row["height_min_mm"]) <= float(row["height_mm"]) <= float(row["height_max_mm"]), "mean between lowest and highest plate")
+
+for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
+            "specimen", "kneading"]:
+    check(key in summary, f"summary.json has {key}")
+for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
+    check(key in summary.get("final", {}), f"summary.final has {key}")
+check(summary.get("protocol") == "kneading", "protocol is kneading")
+check(summary.get("final", {}).get("cycle") == 4, "final at pass 4")
+check(100 < summary.get("particles", 0) <= 600, f"a small specimen ({summary.get('particles')} particles)")
+k = summary.get("kneading", {})
+check(k.get("plates") == 16, f"16 plates of 19.05 mm in 305 mm ({k.get('plates')})")
+check(abs(k.get("wheel_load_N", 0) - 600e3 * 0.01905 * 0.1) < 1e-6, "wheel load 600 kPa x 19.05 x 100 mm")
+check(k.get("cycle_period_s") == 0.6, "table 6.1: setting 50 = 0.6 s")
+
+with open("out/specimen.csv") as f:
+    specimen = list(csv.DictReader(f))
+v_ca = sum(4.0 / 3.0 * math.pi * float(p["radius_mm"]) ** 3 for p in specimen)
+s = summary.get("specimen", {})
+expected = 100.0 * (1.0 - v_ca / (305.0 * 100.0 * heights[-1]) * (1.0 + s.get("fine_to_coarse", 0) + s.get("binder_to_coarse", 0)))
+check(abs(expected - voids[-1]) < 1e-6, f"air voids by eq. 4-1 from the mean plate height ({expected} vs {voids[-1]})")
+
+cases = [
+    (SCENARIO.replace("speed_setting = 50", "speed_setting = 35"), ["kneading.speed_setting", "10, 20, 30, 40, 50"]),
+    (SCENARIO.replace("plate_pressure_kPa = 600.0", "wheel_load_N = 1500.0"), ["kneading.wheel_load_N", "1178"]),
+    (SCENARIO.replace("width_mm = 100.0", "width_mm = 200.0"), ["kneading.plate_pressure_kPa", "1178"]),
+    (SCENARIO.replace("plate_pressure_kPa = 600.0", "plate_pressure_kPa = 600.0\nwheel_load_N = 500.0"), ["kneading.plate_pressure_kPa"]),
+    (SCENARIO.replace('shape = "box"\nlength_mm = 305.0\nwidth_mm = 100.0', 'shape = "cylinder"\ndiameter_mm = 150.0'), ["mold.shape", "box"]),
+    (SCENARIO.replace("passes = 4", "passes = 0"), ["kneading.passes"]),
+    (SCENARIO.replace("passes = 4", "pases = 4"), ["kneading.pases", "kneading.passes"]),
+]
+for n, (text, words) in enumerate(cases):
+    name = write(f"bad{n}.toml", text)
+    r = run("run", name, "-o", f"bad{n}")
+    check(r.returncode == 2, f"case {n}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
+    for word in words:
+        check(word in r.stderr, f"case {n}: message mentions '{word}': {r.stderr.strip()[-300:]}")
+    check(not os.path.exists(f"bad{n}"), f"case {n}: nothing written")
+
+print(f"run_kneading: {checks[0] - len(failures)} of {checks[0]} checks passed")
+sys.exit(1 if failures else 0)
