@@ -42,6 +42,10 @@ def case(name, group, mix="superpave", cutoff=4.75, diameter=100.0, height=50.0,
 # particles), 150 °C, 1.25°, real kinematics, 50 gyrations, I = 5e-3.
 CASES = [
     *[case(f"inertial-{i:g}", "convergence", inertial=i) for i in (2e-2, 1e-2, 5e-3, 2.5e-3, 1.25e-3)],
+    # The same factors on two more packings (seeds): how much of a difference is the scatter of
+    # one realisation to the next rather than the mass scale.
+    *[case(f"inertial-{i:g}-seed-{seed}", "convergence-seeds", inertial=i, seed=seed)
+      for seed in (3, 4) for i in (1e-2, 5e-3, 2.5e-3)],
     case("inertial-5e-3-safety-0.4", "convergence", safety=0.4),
     case("inertial-5e-3-settle-scale-1", "convergence", settle_scale=1.0),
     *[case(f"angle-{a:g}", "angles", angle=a, snapshots=list(range(0, 51)) if a in (0, 1.25) else None)
@@ -156,7 +160,7 @@ def collect(cases, out):
             "case": c["name"], "group": c["group"], "mix": c["mix"], "cutoff_mm": c["cutoff"],
             "angle_deg": c["angle"], "kinematics": c["kinematics"],
             "temperature_C": c["temperature"], "target_inertial_number": c["inertial"],
-            "time_step_safety": c["safety"], "settle_mass_scale": c["settle_scale"],
+            "seed": c["seed"], "time_step_safety": c["safety"], "settle_mass_scale": c["settle_scale"],
             "particles": s["particles"], "gyrations": last["cycle"],
             "mass_scale": s["quasi_static"]["inertial_mass_scale"],
             "time_step_s": s["time_step_s"],

@@ -111,5 +111,22 @@ TEST(ServoPlate, AdvancesAtTheSpeedCapWithoutContacts) {
               1e-12);  // rounding only
 }
 
+// With a strain-rate cap and no contact the platen closes as h' = −ε̇·h: after n steps of the
+// explicit update h_n = h_0·(1 − ε̇Δt)^n exactly (the cap is applied to the height at each step).
+TEST(ServoPlate, StrainRateCapClosesExponentiallyWithoutContacts) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 1e3;      // far above the strain-rate cap, so only that one acts
+  p.maxStrainRate_1_s = 2.0;  // 1/s
+  sim.addWallDriver(control::ServoPlate(1, p));
+  const double h0 = sim.scene().walls[1].pose.position.z();
+  const double dt = sim.scene().dt;
+  const int steps = 10;
+  for (int s = 0; s < steps; ++s) sim.step();
+  const double expected = h0 * std::pow(1.0 - 2.0 * dt, steps);
+  EXPECT_NEAR(sim.scene().walls[1].pose.position.z(), expected, 1e-12);  // rounding only
+}
+
 }  // namespace
 }  // namespace hmadem

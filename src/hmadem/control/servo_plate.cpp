@@ -35,12 +35,16 @@ double ServoPlate::contactStiffness(const Scene& scene) const {
 }
 
 void ServoPlate::operator()(Scene& scene) const {
-  const double vMax = parameters_.maxSpeed_mm_s * units::mm;
+  Wall& wall = scene.walls[wall_];
+  double vMax = parameters_.maxSpeed_mm_s * units::mm;
+  if (parameters_.maxStrainRate_1_s > 0.0) {
+    const double height = std::max(wall.pose.position.z() - parameters_.base_m, 0.0);
+    vMax = std::min(vMax, parameters_.maxStrainRate_1_s * height);
+  }
   const double error = parameters_.targetForce_N() - load_N(scene);  // > 0: push harder
   const double k = contactStiffness(scene);
   double speed = vMax;  // downward speed
   if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -vMax, vMax);
-  Wall& wall = scene.walls[wall_];
   wall.velocity = Vec3(0.0, 0.0, -speed);
 }
 

@@ -21,7 +21,13 @@ struct ServoPlateParameters {
   // tests/physics/test_control_servo_plate.cpp 0.5 rings at the contact frequency (±10 %) and
   // 0.2 and below hold the pressure within ±2 % every step.
   double gain = 0.1;
-  double maxSpeed_mm_s = 50.0;   // speed cap of the platen (appendix C: max_vel)
+  double maxSpeed_mm_s = 50.0;  // speed cap of the platen (appendix C: max_vel)
+  // A second cap, as a strain rate of the specimen (1/s; 0: none): |v| ≤ rate × (z − base), the
+  // platen's height above the base. With scaled inertia a platen closing at max_vel compresses
+  // the loose packing dynamically; capping the strain rate keeps the inertial number of the
+  // compression below the target as the gyration's is (see sgc_run.cpp).
+  double maxStrainRate_1_s = 0.0;
+  double base_m = 0.0;           // height of the specimen's base (the bottom platen)
   double targetForce_N() const;  // pressure × area
 };
 

@@ -27,6 +27,9 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   s.maxSpeed_mm_s =
       reader.number("sgc.servo_max_speed_mm_s", Range::open(0.0, 1e4), s.maxSpeed_mm_s);
   s.area_m2 = scene.mold.crossSection_m2();
+  d.explicitStrainRate = reader.has("sgc.servo_max_strain_rate_1_s");
+  s.maxStrainRate_1_s =
+      reader.number("sgc.servo_max_strain_rate_1_s", Range::nonNegative(), s.maxStrainRate_1_s);
 
   d.nIni = static_cast<int>(reader.integer("sgc.n_ini", IntRange::closed(1, 100000), d.nIni));
   d.nDes = static_cast<int>(reader.integer("sgc.n_des", IntRange::closed(d.nIni, 100000), d.nDes));
@@ -95,6 +98,14 @@ double inertialNumber(double shearRate_1_s, double diameter_m, double density_kg
                       double pressure_Pa, double massScale) {
   if (pressure_Pa <= 0.0) return 0.0;
   return shearRate_1_s * diameter_m * std::sqrt(massScale * density_kg_m3 / pressure_Pa);
+}
+
+double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
+                             double massScale) {
+  const double perUnitRate =
+      inertialNumber(1.0, meanDiameter(scene.particles), scene.particles.density_kg_m3,
+                     sgc.servo.pressure_kPa * units::kPa, massScale);
+  return sgc.targetInertialNumber / perUnitRate;
 }
 
 double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene) {

@@ -19,7 +19,7 @@ struct SgcDefinition {
   double stopHeight_mm = 0.0;                  // 0: no height stop
   int nIni = 8, nDes = 100, nMax = 160;        // report points (Superpave design levels)
   double platenGap_mm = 1.0;                   // top platen placed this far above the packing
-  double preloadMaxTime_s = 5.0;               // servo-only stage before gyration, at most
+  double preloadMaxTime_s = 30.0;              // servo-only stage before gyration, at most
   double preloadTolerance = 0.02;              // ends when the pressure is within ±2 %
   std::vector<int> snapshotGyrations;          // default: N_ini, N_des, N_max (≤ gyrations)
   // Density scaling: explicit [engine] inertial_mass_scale, or automatic so that the design
@@ -28,6 +28,9 @@ struct SgcDefinition {
   double warnInertialNumber = 1e-2;
   double warnKineticToWork = 1e-2;
   bool explicitMassScale = false;
+  // servo.maxStrainRate_1_s came from sgc.servo_max_strain_rate_1_s; otherwise sgc_run sets it
+  // from the mass scale (quasiStaticStrainRate).
+  bool explicitStrainRate = false;
   // Settling runs with its own scale, [settle] mass_scale (inertia and weight together, see
   // settle_stage.hpp); the compaction scale is switched in after settling.
 };
@@ -45,6 +48,11 @@ double meanDiameter(const ParticleDefinition& particles);
 double inertialNumber(double shearRate_1_s, double diameter_m, double density_kg_m3,
                       double pressure_Pa, double massScale);
 // The mass scale S ≥ 1 that gives the target inertial number at the design shear rate.
+// The fastest compression whose inertial number is the target at mass scale S (1/s):
+// ε̇ = I_target / (d̄·√(S·ρ/p)). With the automatic S this is the design shear rate itself.
+double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
+                             double massScale);
+
 double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene);
 
 }  // namespace hmadem::protocol

@@ -51,11 +51,14 @@ nlohmann::json atGyration(const SgcResult& result, int n) {
 int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   SceneDefinition definition = readSceneDefinition(reader);
   const SettleDefinition settleDefinition = readSettle(reader);
-  const SgcDefinition sgc = readSgc(reader, definition);
+  SgcDefinition sgc = readSgc(reader, definition);
   reader.finish();  // every key checked before any work starts
   const double compactionScale = sgc.explicitMassScale ? definition.engine.inertialMassScale
                                                        : automaticMassScale(sgc, definition);
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
+  if (!sgc.explicitStrainRate) {
+    sgc.servo.maxStrainRate_1_s = quasiStaticStrainRate(sgc, definition, compactionScale);
+  }
 
   RunOutput output(options.outputDir, options.force, sgcCurveColumns());
   const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
@@ -63,9 +66,10 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   output.log().print("hmadem run {} (protocol sgc, seed {}, {} threads)", options.scenarioFile,
                      definition.seed, omp_get_max_threads());
   output.log().print(
-      "sgc: {} mass scale {:.4g}, angle {:.3g} deg, {:.3g} gyr/min, {} kinematics",
-      sgc.explicitMassScale ? "explicit" : "automatic", compactionScale, sgc.gyration.angle_deg,
-      sgc.gyration.speed_rpm,
+      "sgc: {} mass scale {:.4g}, platen strain rate at most {:.3g} 1/s, angle {:.3g} deg, {:.3g} "
+      "gyr/min, {} kinematics",
+      sgc.explicitMassScale ? "explicit" : "automatic", compactionScale,
+      sgc.servo.maxStrainRate_1_s, sgc.gyration.angle_deg, sgc.gyration.speed_rpm,
       sgc.gyration.kinematics == control::GyrationKinematics::Real ? "real" : "seed");
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
   SpecimenFrame frame;
@@ -123,6 +127,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   json["sgc"] = {{"angle_deg", sgc.gyration.angle_deg},
                  {"speed_rpm", sgc.gyration.speed_rpm},
                  {"pressure_kPa", sgc.servo.pressure_kPa},
+                 {"servo_max_strain_rate_1_s", sgc.servo.maxStrainRate_1_s},
                  {"kinematics",
                   sgc.gyration.kinematics == control::GyrationKinematics::Real ? "real" : "seed"},
                  {"gyrations", sgc.gyrations},
