@@ -112,7 +112,7 @@ def specimen_series(run_dir):
 
 
 def plot_traces(out, path, tracked=8):
-    runs = [("with gyration (1.25°)", "angle-1.25"), ("without gyration (0°)", "angle-0")]
+    runs = [("with gyration (1.25°)", "inertial-0.005"), ("without gyration (0°)", "angle-0")]
     runs = [(label, os.path.join(out, "runs", name)) for label, name in runs]
     runs = [(label, d) for label, d in runs if os.path.isfile(os.path.join(d, "snapshots/index.csv"))]
     if not runs:

@@ -31,29 +31,38 @@ MIX_FILES = {"superpave": "superpave-19.toml", "sma": "sma-19.toml"}
 
 def case(name, group, mix="superpave", cutoff=4.75, diameter=100.0, height=50.0, angle=1.25,
          kinematics="real", temperature=150, gyrations=50, inertial=5e-3, seed=2,
-         snapshots=None, safety=0.2, settle_scale=25.0):
+         snapshots=None, safety=0.2, settle_scale=25.0, scale_from=None, same_as=None):
     return dict(name=name, group=group, mix=mix, cutoff=cutoff, diameter=diameter, height=height,
                 angle=angle, kinematics=kinematics, temperature=temperature, gyrations=gyrations,
                 inertial=inertial, seed=seed, snapshots=snapshots or [0, 8, gyrations],
-                safety=safety, settle_scale=settle_scale)
+                safety=safety, settle_scale=settle_scale, scale_from=scale_from, same_as=same_as)
 
 
 # The small specimen: 100 mm mold, 50 mm at 4 % air voids, Superpave 19 cut at 4.75 mm (about 740
-# particles), 150 °C, 1.25°, real kinematics, 50 gyrations, I = 5e-3.
+# particles), 150 °C, 1.25°, real kinematics, 50 gyrations, I = 5e-3. That run ("base") is the
+# 1.25° point of the angle sweep, the 150 °C point of the temperatures and so on (same_as).
+BASE = "inertial-0.005"
 CASES = [
-    *[case(f"inertial-{i:g}", "convergence", inertial=i) for i in (2e-2, 1e-2, 5e-3, 2.5e-3, 1.25e-3)],
+    *[case(f"inertial-{i:g}", "convergence", inertial=i,
+           snapshots=list(range(0, 51)) if f"inertial-{i:g}" == BASE else None)
+      for i in (2e-2, 1e-2, 5e-3, 2.5e-3, 1.25e-3)],
     # The same factors on two more packings (seeds): how much of a difference is the scatter of
     # one realisation to the next rather than the mass scale.
     *[case(f"inertial-{i:g}-seed-{seed}", "convergence-seeds", inertial=i, seed=seed)
       for seed in (3, 4) for i in (1e-2, 5e-3, 2.5e-3)],
     case("inertial-5e-3-safety-0.4", "convergence", safety=0.4),
     case("inertial-5e-3-settle-scale-1", "convergence", settle_scale=1.0),
-    *[case(f"angle-{a:g}", "angles", angle=a, snapshots=list(range(0, 51)) if a in (0, 1.25) else None)
+    # The angle sweep shares the mass scale of the 1.25° run (the automatic one follows the angle's
+    # shear rate), so the runs differ in the motion only.
+    *[case(f"angle-{a:g}", "angles", angle=a, snapshots=list(range(0, 51)) if a == 0 else None,
+           scale_from=BASE, same_as=BASE if a == 1.25 else None)
       for a in (0.0, 0.25, 1.0, 1.25, 2.0, 3.0)],
-    *[case(f"temperature-{t}", "temperatures", temperature=t) for t in (110, 130, 150)],
+    *[case(f"temperature-{t}", "temperatures", temperature=t, same_as=BASE if t == 150 else None)
+      for t in (110, 130, 150)],
     case("kinematics-seed", "kinematics", kinematics="seed"),
-    case("kinematics-real", "kinematics"),
-    *[case(f"cutoff-{c:g}", "cutoffs", cutoff=c) for c in (9.5, 4.75)],
+    case("kinematics-real", "kinematics", same_as=BASE),
+    *[case(f"cutoff-{c:g}", "cutoffs", cutoff=c, same_as=BASE if c == 4.75 else None)
+      for c in (9.5, 4.75)],
     # Table 4.1: both mixes at the document's 2.36 mm cut-off to 208 gyrations (the 2.36 mm point
     # of the cut-off sweep is the Superpave one).
     case("table41-superpave", "table41", mix="superpave", cutoff=2.36, gyrations=208, inertial=1e-2,
@@ -63,7 +72,12 @@ CASES = [
 ]
 
 
-def write_inputs(c, inputs):
+def summary_of(out, name):
+    with open(os.path.join(out, "runs", name, "summary.json")) as f:
+        return json.load(f)
+
+
+def write_inputs(c, inputs, out):
     with open(os.path.join(ROOT, "examples/mixes", MIX_FILES[c["mix"]])) as f:
         lines = f.read().split("\n")
     out = []
@@ -81,6 +95,10 @@ def write_inputs(c, inputs):
     with open(mix, "w") as f:
         f.write("\n".join(out))
     e1, eta1, e2, eta2 = BURGERS[(c["mix"], c["temperature"])]
+    scale_line = ""
+    if c["scale_from"]:
+        scale = summary_of(out, c["scale_from"])["quasi_static"]["inertial_mass_scale"]
+        scale_line = f"inertial_mass_scale = {scale!r}"
     scenario = f"""[scenario]
 protocol = "sgc"
 seed = {c['seed']}
@@ -100,7 +118,7 @@ eta2_MPa_s = {eta2}
 friction_angle_deg = 26.6
 [engine]
 time_step_safety = {c['safety']}
-[settle]
+{scale_line}[settle]
 max_time_s = 1.0
 min_time_s = 0.05
 kinetic_energy_ratio = 1e-4
@@ -131,11 +149,17 @@ def finished(run_dir):
         return False
 
 
+def run_dir_of(out, c):
+    return os.path.join(out, "runs", c["same_as"] or c["name"])
+
+
 def run_case(c, args):
-    run_dir = os.path.join(args.out, "runs", c["name"])
+    if c["same_as"]:
+        return c["name"], f"same run as {c['same_as']}"
+    run_dir = run_dir_of(args.out, c)
     if finished(run_dir):
         return c["name"], "kept"
-    scenario = write_inputs(c, os.path.join(args.out, "inputs"))
+    scenario = write_inputs(c, os.path.join(args.out, "inputs"), args.out)
     cmd = [args.hmadem, "run", scenario, "-o", run_dir, "--threads", "1", "--force"]
     with open(os.path.join(args.out, "inputs", c["name"] + ".out"), "w") as log:
         code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
@@ -145,7 +169,7 @@ def run_case(c, args):
 def collect(cases, out):
     rows, curves = [], []
     for c in cases:
-        run_dir = os.path.join(out, "runs", c["name"])
+        run_dir = run_dir_of(out, c)
         if not finished(run_dir):
             continue
         with open(os.path.join(run_dir, "summary.json")) as f:
@@ -197,9 +221,15 @@ def main():
     if not cases:
         sys.exit(f"sgc_validation: no case matches {args.cases!r}")
     os.makedirs(os.path.join(args.out, "inputs"), exist_ok=True)
-    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for name, status in pool.map(lambda c: run_case(c, args), cases):
-            print(f"{name}: {status}", flush=True)
+    # Cases that borrow another case's mass scale run after it.
+    first = [c for c in cases if not c["scale_from"]]
+    if any(c["scale_from"] for c in cases) and BASE not in [c["name"] for c in first]:
+        first.insert(0, next(c for c in CASES if c["name"] == BASE))
+    later = [c for c in cases if c["scale_from"]]
+    for batch in (first, later):
+        with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            for name, status in pool.map(lambda c: run_case(c, args), batch):
+                print(f"{name}: {status}", flush=True)
     rows = collect(CASES, args.out)
     print(f"{len(rows)} finished cases in {os.path.join(args.out, 'results.csv')}")
 
