@@ -36,9 +36,9 @@ KNEADING = {
     "k_passes600": ("kneading", ["kneading.plate_pressure_kPa=600.0", "kneading.passes=20"]),
     **{f"k_p{p}": ("kneading", [f"kneading.plate_pressure_kPa={p}.0", "kneading.passes=10"])
        for p in (200, 300, 400, 500)},
-    # Speed settings compared over the same 6 s of kneading at 300 kPa (table 6.1 periods).
+    # Speed settings compared over the same 3 s of kneading at 300 kPa (table 6.1 periods).
     **{f"k_speed{s}": ("kneading", ["kneading.plate_pressure_kPa=300.0", f"kneading.speed_setting={s}",
-                                    f"kneading.passes={int(round(2 * 6.0 / period))}"])
+                                    f"kneading.passes={int(round(2 * 3.0 / period))}"])
        for s, period in ((10, 3.0), (20, 1.5), (30, 1.0), (40, 0.75), (50, 0.6))},
     **{f"k_width{w}": ("kneading", ["kneading.plate_pressure_kPa=200.0", f"mold.width_mm={w}.0",
                                     "mix.specimen_height_mm=65.0", "kneading.passes=10"])
@@ -148,12 +148,18 @@ def main():
     ap.add_argument("--plot-only", action="store_true")
     ap.add_argument("--cutoff-mm", default="9.5")
     ap.add_argument("--only", choices=["vib", "knead"])
+    ap.add_argument("--prefix", default="", help="run only the runs whose name starts so (a,b,...)")
     a = ap.parse_args()
     if not a.plot_only:
+        prefixes = tuple(a.prefix.split(",")) if a.prefix else ("",)
+
+        def pick(runs):
+            return {k: v for k, v in runs.items() if k.startswith(prefixes)}
+
         if a.only != "knead":
-            run_all(a.hmadem, a.out, a.cutoff_mm, VIBRATORY)
+            run_all(a.hmadem, a.out, a.cutoff_mm, pick(VIBRATORY))
         if a.only != "vib":
-            run_all(a.hmadem, a.out, a.cutoff_mm, KNEADING)
+            run_all(a.hmadem, a.out, a.cutoff_mm, pick(KNEADING))
     plot_vibratory(a.out)
     plot_kneading(a.out)
 

@@ -1,5 +1,6 @@
 #include "hmadem/control/kneading_row.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "hmadem/control/servo_plate.hpp"
@@ -29,9 +30,16 @@ void KneadingRow::operator()(Scene& scene) const {
   for (std::size_t i = 0; i < plates_.size(); ++i) {
     ServoPlateParameters servo;
     servo.area_m2 = parameters_.plateArea_m2;
-    servo.pressure_kPa = targetLoad_N(static_cast<int>(i), scene.time) / servo.area_m2 / 1e3;
+    const double target = targetLoad_N(static_cast<int>(i), scene.time);
+    servo.pressure_kPa = target / servo.area_m2 / 1e3;
     servo.gain = parameters_.gain;
     servo.maxSpeed_mm_s = parameters_.maxSpeed_mm_s;
+    const bool touching = scene.walls[plates_[i].face].force.z() > 0.0;
+    if (!touching && parameters_.contactStiffness_N_per_m > 0.0 && target > 0.0) {
+      const double approach =
+          parameters_.gain * target / (parameters_.contactStiffness_N_per_m * scene.dt);  // m/s
+      servo.maxSpeed_mm_s = std::min(servo.maxSpeed_mm_s, 1e3 * approach);
+    }
     ServoPlate(plates_[i].face, servo)(scene);
     const Vec3 velocity = scene.walls[plates_[i].face].velocity;
     for (std::size_t side : plates_[i].sides) {

@@ -27,12 +27,17 @@ struct KneadingPlate {
 };
 
 struct KneadingRowParameters {
-  double wheelLoad_N = 1143.0;     // 600 kPa on a 19.05 × 100 mm plate; APA maximum 1178 N
-  double restLoad_N = 0.0;         // load of a plate the wheel is not over (its weight)
-  double seatLoad_N = 0.0;         // load of every plate before the wheel starts (seating)
-  double plateArea_m2 = 0.0;       // bottom face area, > 0
-  double gain = 0.5;               // servo gain (ServoPlateParameters::gain)
-  double maxSpeed_mm_s = 2000.0;   // servo speed cap
+  double wheelLoad_N = 1143.0;    // 600 kPa on a 19.05 × 100 mm plate; APA maximum 1178 N
+  double restLoad_N = 0.0;        // load of a plate the wheel is not over (its weight)
+  double seatLoad_N = 0.0;        // load of every plate before the wheel starts (seating)
+  double plateArea_m2 = 0.0;      // bottom face area, > 0
+  double gain = 0.5;              // servo gain (ServoPlateParameters::gain)
+  double maxSpeed_mm_s = 2000.0;  // servo speed cap
+  // Stiffness of the stiffest single contact a plate can meet (N/m; 0: none given). A plate
+  // touching nothing approaches at most so fast that one step's overlap on such a contact makes
+  // gain × its target load: at the full speed cap a lightly loaded plate would overshoot its
+  // rest load on touching, rebound and chatter.
+  double contactStiffness_N_per_m = 0.0;
   WheelSchedule wheel;
 };
 

@@ -70,6 +70,11 @@ KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneadi
   parameters.plateArea_m2 = kneading.plateArea_m2();
   parameters.gain = kneading.servoGain;
   parameters.maxSpeed_mm_s = kneading.servoMaxSpeed_mm_s;
+  double largest = 0.0;
+  for (std::size_t p = 0; p < scene.particles.size(); ++p) {
+    largest = std::max(largest, scene.particles.radius[p]);
+  }
+  parameters.contactStiffness_N_per_m = maxStiffness(scene.wallLaw, 2.0 * largest);
   parameters.wheel.cyclePeriod_s = kneading.cyclePeriod_s;
   // Seating: the wheel starts after seat_time_s; until then every plate is pushed by the seating
   // load (at least its weight), so each comes down onto the particles under it.
