@@ -24,7 +24,7 @@ struct SgcDefinition {
   std::vector<int> snapshotGyrations;          // default: N_ini, N_des, N_max (≤ gyrations)
   // Density scaling: explicit [engine] inertial_mass_scale, or automatic so that the design
   // inertial number (targetInertialNumber) is met; the run warns above warnInertialNumber.
-  double targetInertialNumber = 1e-3;
+  double targetInertialNumber = 5e-3;  // docs/validation/sgc.md: convergence study
   double warnInertialNumber = 1e-2;
   double warnKineticToWork = 1e-2;
   bool explicitMassScale = false;
