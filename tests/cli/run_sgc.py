@@ -44,6 +44,7 @@ law = "burgers"
 max_time_s = 0.5
 min_time_s = 0.05
 kinetic_energy_ratio = 1e-4
+mass_scale = 25.0
 [sgc]
 angle_deg = 1.25
 speed_rpm = 30.0
@@ -133,6 +134,9 @@ cases = [
     (SCENARIO.replace('[mix]\nfile = "mix.toml"', "[particles]\ncount = 50\ndiameter_min_mm = 6.0\ndiameter_max_mm = 30.0")
      .replace("diameter_mm = 100.0", "diameter_mm = 25.0"), ["diameter_max_mm", "mold"]),
     (SCENARIO.replace('[sgc]', '[sgc]\nkinematics = "spin"'), ["sgc.kinematics", "real"]),
+    (SCENARIO.replace("mass_scale = 25.0", "mass_scale = 0.5"), ["settle.mass_scale", "[1, "]),
+    (SCENARIO.replace('[sgc]', '[sgc]\nservo_max_strain_rate_1_s = -1.0'),
+     ["sgc.servo_max_strain_rate_1_s"]),
 ]
 for k, (text, words) in enumerate(cases):
     name = write(f"bad{k}.toml", text)
