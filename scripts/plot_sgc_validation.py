@@ -38,7 +38,7 @@ def relative_height(c):
     return [h / c["height_mm"][0] for h in c["height_mm"]]
 
 
-def plot_group(rows, curves, group, label, path, y="relative", extra=(), max_cycle=None):
+def plot_group(rows, curves, group, label, path, y="voids", extra=(), max_cycle=None):
     chosen = [r for r in rows if r["group"] == group or r["case"] in extra]
     if not chosen:
         return False
@@ -121,6 +121,15 @@ def plot_traces(out, path, tracked=8):
     for k, (label, run_dir) in enumerate(runs):
         series = specimen_series(run_dir)
         n = len(series[0])
+        # Mean over all particles of the horizontal and vertical path lengths, per gyration.
+        steps = len(series) - 1
+        horizontal = sum(
+            ((b[p][0] - a[p][0]) ** 2 + (b[p][1] - a[p][1]) ** 2) ** 0.5
+            for a, b in zip(series, series[1:]) for p in range(n)) / (n * steps)
+        vertical = sum(abs(b[p][2] - a[p][2]) for a, b in zip(series, series[1:])
+                       for p in range(n)) / (n * steps)
+        print(f"traces {label}: {steps} gyrations, mean path per gyration: horizontal "
+              f"{horizontal:.4f} mm, vertical {vertical:.4f} mm")
         # The same particles in both runs: evenly spread over the index (same seed, same packing).
         picks = [int(i * (n - 1) / (tracked - 1)) for i in range(tracked)]
         top, side = axes[2 * k], axes[2 * k + 1]
@@ -128,12 +137,14 @@ def plot_traces(out, path, tracked=8):
             xs = [s[p][0] for s in series]
             ys = [s[p][1] for s in series]
             zs = [s[p][2] for s in series]
-            top.plot(xs, ys, lw=1)
-            top.plot(xs[-1:], ys[-1:], "k.", ms=3)
+            dx = [x - xs[0] for x in xs]
+            dy = [y - ys[0] for y in ys]
+            top.plot(dx, dy, lw=1)
+            top.plot(dx[-1:], dy[-1:], "k.", ms=3)
             side.plot(range(len(zs)), [z - zs[0] for z in zs], lw=1)
-        top.set_title(f"top view, {label}", fontsize=8)
-        top.set_xlabel("x (mm)")
-        top.set_ylabel("y (mm)")
+        top.set_title(f"horizontal travel (top view), {label}", fontsize=8)
+        top.set_xlabel("x − x₀ (mm)")
+        top.set_ylabel("y − y₀ (mm)")
         top.set_aspect("equal")
         side.set_title(f"vertical travel, {label}", fontsize=8)
         side.set_xlabel("gyrations")
@@ -168,7 +179,9 @@ def main(argv):
     for group, label in groups.items():
         # The 2.36 mm point of the cut-off sweep is the Superpave run of table 4.1 (I = 1e-2).
         extra = ("table41-superpave",) if group == "cutoffs" else ()
-        if plot_group(rows, curves, group, label, fig(group), extra=extra, max_cycle=50):
+        # Eq. 4-1 means different things at different cut-offs: compare their heights instead.
+        y = "relative" if group == "cutoffs" else "voids"
+        if plot_group(rows, curves, group, label, fig(group), y=y, extra=extra, max_cycle=50):
             made.append(group)
     if plot_table41(rows, curves, fig("table41")):
         made.append("table41")

@@ -45,7 +45,7 @@ BASE = "inertial-0.005"
 CASES = [
     *[case(f"inertial-{i:g}", "convergence", inertial=i,
            snapshots=list(range(0, 51)) if f"inertial-{i:g}" == BASE else None)
-      for i in (2e-2, 1e-2, 5e-3, 2.5e-3, 1.25e-3)],
+      for i in (1e-2, 5e-3, 2.5e-3)],
     # The same factors on two more packings (seeds): how much of a difference is the scatter of
     # one realisation to the next rather than the mass scale.
     *[case(f"inertial-{i:g}-seed-{seed}", "convergence-seeds", inertial=i, seed=seed)
@@ -77,7 +77,7 @@ def summary_of(out, name):
         return json.load(f)
 
 
-def write_inputs(c, inputs, out):
+def write_inputs(c, inputs, study_dir):
     with open(os.path.join(ROOT, "examples/mixes", MIX_FILES[c["mix"]])) as f:
         lines = f.read().split("\n")
     out = []
@@ -97,8 +97,8 @@ def write_inputs(c, inputs, out):
     e1, eta1, e2, eta2 = BURGERS[(c["mix"], c["temperature"])]
     scale_line = ""
     if c["scale_from"]:
-        scale = summary_of(out, c["scale_from"])["quasi_static"]["inertial_mass_scale"]
-        scale_line = f"inertial_mass_scale = {scale!r}"
+        scale = summary_of(study_dir, c["scale_from"])["quasi_static"]["inertial_mass_scale"]
+        scale_line = f"inertial_mass_scale = {scale!r}\n"
     scenario = f"""[scenario]
 protocol = "sgc"
 seed = {c['seed']}
@@ -166,16 +166,20 @@ def run_case(c, args):
     return c["name"], f"exit {code}"
 
 
-def collect(cases, out):
+def collect(cases, out, partial=False):
+    """Rows of finished cases; with `partial`, also the curve so far of a case still running or
+    stopped (its summary values are then empty and `status` says so)."""
     rows, curves = [], []
     for c in cases:
         run_dir = run_dir_of(out, c)
-        if not finished(run_dir):
+        done = finished(run_dir)
+        if not done and not (partial and os.path.isfile(os.path.join(run_dir, "curve.csv"))):
             continue
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            s = json.load(f)
+        s = summary_of(out, c["same_as"] or c["name"]) if done else {}
         with open(os.path.join(run_dir, "curve.csv")) as f:
             curve = list(csv.DictReader(f))
+        if not curve:
+            continue
         for r in curve:
             curves.append({"case": c["name"], **r})
         first, last = curve[0], curve[-1]
@@ -185,17 +189,18 @@ def collect(cases, out):
             "angle_deg": c["angle"], "kinematics": c["kinematics"],
             "temperature_C": c["temperature"], "target_inertial_number": c["inertial"],
             "seed": c["seed"], "time_step_safety": c["safety"], "settle_mass_scale": c["settle_scale"],
-            "particles": s["particles"], "gyrations": last["cycle"],
-            "mass_scale": s["quasi_static"]["inertial_mass_scale"],
-            "time_step_s": s["time_step_s"],
+            "status": "done" if done else "unfinished",
+            "particles": s.get("particles"), "gyrations": last["cycle"],
+            "mass_scale": s.get("quasi_static", {}).get("inertial_mass_scale"),
+            "time_step_s": s.get("time_step_s"),
             "height_0_mm": first["height_mm"], "height_50_mm": at50["height_mm"],
             "height_final_mm": last["height_mm"],
             "air_voids_50_pct": at50["air_voids_pct"], "air_voids_final_pct": last["air_voids_pct"],
             "air_voids_particles_final_pct": last["air_voids_particles_pct"],
-            "max_inertial_number": s["quasi_static"]["max_inertial_number"],
-            "max_kinetic_to_work": s["quasi_static"]["max_kinetic_to_work"],
-            "quasi_static_warnings": s["quasi_static"]["warnings"],
-            "wall_seconds": s["wall_seconds"],
+            "max_inertial_number": s.get("quasi_static", {}).get("max_inertial_number"),
+            "max_kinetic_to_work": s.get("quasi_static", {}).get("max_kinetic_to_work"),
+            "quasi_static_warnings": s.get("quasi_static", {}).get("warnings"),
+            "wall_seconds": s.get("wall_seconds"),
         })
     for name, table in (("results.csv", rows), ("curves.csv", curves)):
         if not table:
@@ -215,12 +220,18 @@ def main():
                         help="comma-separated groups or case names (default all)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--hmadem", default=os.path.join(ROOT, "build/release/app/hmadem"))
+    parser.add_argument("--collect-only", action="store_true",
+                        help="run nothing; tabulate what is there, unfinished curves included")
     args = parser.parse_args()
     wanted = set(args.cases.split(","))
     cases = [c for c in CASES if "all" in wanted or c["group"] in wanted or c["name"] in wanted]
     if not cases:
         sys.exit(f"sgc_validation: no case matches {args.cases!r}")
     os.makedirs(os.path.join(args.out, "inputs"), exist_ok=True)
+    if args.collect_only:
+        rows = collect(CASES, args.out, partial=True)
+        print(f"{len(rows)} cases in {os.path.join(args.out, 'results.csv')}")
+        return
     # Cases that borrow another case's mass scale run after it.
     first = [c for c in cases if not c["scale_from"]]
     if any(c["scale_from"] for c in cases) and BASE not in [c["name"] for c in first]:
