@@ -13,6 +13,7 @@ import argparse
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -160,6 +161,7 @@ def run_case(c, args):
     if finished(run_dir):
         return c["name"], "kept"
     scenario = write_inputs(c, os.path.join(args.out, "inputs"), args.out)
+    shutil.rmtree(run_dir, ignore_errors=True)  # an interrupted run of this script's own
     cmd = [args.hmadem, "run", scenario, "-o", run_dir, "--threads", "1", "--force"]
     with open(os.path.join(args.out, "inputs", c["name"] + ".out"), "w") as log:
         code = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)

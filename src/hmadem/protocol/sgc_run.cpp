@@ -62,7 +62,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
 
   RunOutput output(options.outputDir, options.force, sgcCurveColumns());
   const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
-  RunOutput settleOutput(settleDir, false, {});
+  RunOutput settleOutput(settleDir, options.force, {});
   output.log().print("hmadem run {} (protocol sgc, seed {}, {} threads)", options.scenarioFile,
                      definition.seed, omp_get_max_threads());
   output.log().print(
