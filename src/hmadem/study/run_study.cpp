@@ -85,7 +85,11 @@ int runStudy(const StudyOptions& options) {
   const StudyPlan plan = readStudyPlan(options.planFile);
   const std::vector<SpecimenSpec> specimens = expandSpecimens(plan);
   const std::string planText = readWholeFile(options.planFile);
-  const std::string baseText = readWholeFile(plan.baseScenario);
+  // Resume needs the same plan and the same base scenarios (all of them, in order).
+  std::string baseText;
+  for (const auto& base : baseScenarios(plan)) {
+    baseText += (baseText.empty() ? "" : "\n# ---- " + base + "\n") + readWholeFile(base);
+  }
 
   RankGroup ranks;
   std::string error;
@@ -125,7 +129,7 @@ int runStudy(const StudyOptions& options) {
   std::fflush(stdout);
   const auto start = Clock::now();
   std::size_t finished = 0, failed = 0;
-  runSpecimens(plan, todo, settings, [&](SpecimenRunResult& r) {
+  runSpecimens(todo, settings, [&](SpecimenRunResult& r) {
     finishSpecimen(r, plan, options.outputDir);
     ++finished;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();

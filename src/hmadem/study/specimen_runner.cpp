@@ -55,10 +55,9 @@ std::string specimenTmpDir(const std::string& studyDir, const SpecimenSpec& spec
   return specimenDir(studyDir, spec) + ".tmp";
 }
 
-std::vector<std::string> runArguments(const StudyPlan& plan, const SpecimenSpec& spec,
-                                      const std::string& outputDir) {
+std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::string& outputDir) {
   // One thread per specimen: a study is parallel over specimens, not inside one.
-  std::vector<std::string> args{"run", plan.baseScenario, "-o", outputDir, "--threads",
+  std::vector<std::string> args{"run", spec.baseScenario, "-o", outputDir, "--threads",
                                 "1",   "--force"};
   for (const auto& o : spec.overrides) {
     args.push_back("--set");
@@ -67,8 +66,7 @@ std::vector<std::string> runArguments(const StudyPlan& plan, const SpecimenSpec&
   return args;
 }
 
-std::vector<SpecimenRunResult> runSpecimens(const StudyPlan& plan,
-                                            const std::vector<const SpecimenSpec*>& specimens,
+std::vector<SpecimenRunResult> runSpecimens(const std::vector<const SpecimenSpec*>& specimens,
                                             const SpecimenRunSettings& settings,
                                             const std::function<void(SpecimenRunResult&)>& finish) {
   std::vector<SpecimenRunResult> done;
@@ -87,7 +85,7 @@ std::vector<SpecimenRunResult> runSpecimens(const StudyPlan& plan,
       Child child;
       child.result.spec = &spec;
       child.start = Clock::now();
-      child.pid = spawn(settings.executable, runArguments(plan, spec, tmp), log);
+      child.pid = spawn(settings.executable, runArguments(spec, tmp), log);
       if (child.pid < 0) {
         child.result.exitCode = -1;
         child.result.message = "cannot start " + settings.executable;

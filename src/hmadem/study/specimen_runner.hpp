@@ -31,13 +31,11 @@ std::string specimenDir(const std::string& studyDir, const SpecimenSpec& spec);
 std::string specimenTmpDir(const std::string& studyDir, const SpecimenSpec& spec);
 
 // The command line of one specimen's run (without the program name).
-std::vector<std::string> runArguments(const StudyPlan& plan, const SpecimenSpec& spec,
-                                      const std::string& outputDir);
+std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::string& outputDir);
 
 // Runs `specimens` (jobs at a time), calls `finish` in this process when one ends (to analyse it
 // and rename its folder) and `report` after that. Returns the results in the order they ended.
-std::vector<SpecimenRunResult> runSpecimens(const StudyPlan& plan,
-                                            const std::vector<const SpecimenSpec*>& specimens,
+std::vector<SpecimenRunResult> runSpecimens(const std::vector<const SpecimenSpec*>& specimens,
                                             const SpecimenRunSettings& settings,
                                             const std::function<void(SpecimenRunResult&)>& finish);
 

@@ -102,7 +102,8 @@ void checkOverride(const std::string& text, const std::string& key, const toml::
   }
 }
 
-Factor readFactor(const std::string& name, const toml::table& t, const PlanSource& src) {
+Factor readFactor(const std::string& name, const toml::table& t, const std::string& dir,
+                  const PlanSource& src) {
   const std::string prefix = "factors." + name + ".";
   checkKeys(t, prefix, {"key", "levels"}, src);
   Factor f;
@@ -112,7 +113,7 @@ Factor readFactor(const std::string& name, const toml::table& t, const PlanSourc
     for (const auto& [label, node] : requireTable(levels, prefix + "levels", src)) {
       const std::string lkey = prefix + "levels." + std::string(label.str());
       const toml::table& lt = requireTable(&node, lkey, src);
-      checkKeys(lt, lkey + ".", {"code", "value", "set"}, src);
+      checkKeys(lt, lkey + ".", {"code", "value", "set", "base"}, src);
       FactorLevel level;
       if (const auto* code = lt.get("code")) level.code = requireNumber(*code, lkey + ".code", src);
       if (const auto* value = lt.get("value")) {
@@ -123,6 +124,14 @@ Factor readFactor(const std::string& name, const toml::table& t, const PlanSourc
       if (const auto* set = lt.get("set")) {
         level.set = stringList(*set, lkey + ".set", src);
         for (const auto& s : level.set) checkOverride(s, lkey + ".set", set, src);
+      }
+      if (const auto* base = lt.get("base")) {
+        const fs::path path = fs::path(dir) / requireString(*base, lkey + ".base", src);
+        if (!fs::is_regular_file(path)) {
+          src.fail(lkey + ".base", base, "no such file: " + path.string(),
+                   "a scenario file relative to the plan");
+        }
+        level.base = fs::absolute(path).lexically_normal().string();
       }
       f.levels.emplace(std::string(label.str()), level);
     }
@@ -308,7 +317,7 @@ StudyPlan parseStudyPlan(const std::string& text, const std::string& file, const
     for (const auto& [name, node] : requireTable(factors, "factors", src)) {
       plan.factors.push_back(
           readFactor(std::string(name.str()),
-                     requireTable(&node, "factors." + std::string(name.str()), src), src));
+                     requireTable(&node, "factors." + std::string(name.str()), src), dir, src));
     }
   }
   const toml::node* runs = root.get("run");
@@ -340,6 +349,18 @@ StudyPlan readStudyPlan(const std::string& path) {
   return parseStudyPlan(text.str(), path, fs::path(path).parent_path().string());
 }
 
+std::vector<std::string> baseScenarios(const StudyPlan& plan) {
+  std::set<std::string> others;
+  for (const auto& f : plan.factors) {
+    for (const auto& [label, level] : f.levels) {
+      if (!level.base.empty() && level.base != plan.baseScenario) others.insert(level.base);
+    }
+  }
+  std::vector<std::string> out{plan.baseScenario};
+  out.insert(out.end(), others.begin(), others.end());
+  return out;
+}
+
 std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan) {
   std::vector<SpecimenSpec> specimens;
   for (const auto& row : plan.rows) {
@@ -351,6 +372,7 @@ std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan) {
       s.replicate = r;
       s.seed = plan.seed + static_cast<std::int64_t>(s.number);
       s.overrides = plan.set;
+      s.baseScenario = plan.baseScenario;
       for (const auto& f : plan.factors) {
         const LevelValue& v = row.levels.at(f.name);
         const FactorLevel* level = f.levels.empty() ? nullptr : &f.levels.at(v.label);
@@ -359,6 +381,7 @@ std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan) {
                                 (level && level->value ? *level->value : tomlText(v)));
         }
         if (level) s.overrides.insert(s.overrides.end(), level->set.begin(), level->set.end());
+        if (level && !level->base.empty()) s.baseScenario = level->base;
         s.codes[f.name] = level && level->code ? *level->code : *v.number;
       }
       s.overrides.push_back("scenario.seed=" + std::to_string(s.seed));

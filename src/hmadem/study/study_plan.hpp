@@ -18,6 +18,7 @@ struct FactorLevel {
   std::optional<double> code;        // e.g. method SGC = 1, vibration = 2 (chapter 7)
   std::optional<std::string> value;  // TOML text written to the factor's key; the label's own
   std::vector<std::string> set;      // further `key=value` overrides
+  std::string base;                  // another base scenario for this level (absolute path)
 };
 
 struct Factor {
@@ -71,6 +72,7 @@ struct SpecimenSpec {
   const PlanRow* row = nullptr;
   int replicate = 1;
   std::int64_t seed = 0;
+  std::string baseScenario;             // the plan's, or the one a level names
   std::vector<std::string> overrides;   // plan's set, factor levels, then scenario.seed
   std::map<std::string, double> codes;  // factor name → number for the correlations
 };
@@ -79,6 +81,9 @@ struct SpecimenSpec {
 StudyPlan readStudyPlan(const std::string& path);
 // The same from text; `file` names it in messages and relative paths resolve against `dir`.
 StudyPlan parseStudyPlan(const std::string& text, const std::string& file, const std::string& dir);
+
+// Every base scenario the plan uses: the study's first, then those levels name, sorted.
+std::vector<std::string> baseScenarios(const StudyPlan& plan);
 
 // Rows × replicates in row order, replicates innermost; seeds distinct.
 std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan);

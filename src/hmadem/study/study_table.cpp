@@ -24,7 +24,8 @@ std::string studyCsv(const StudyPlan& plan, const std::vector<StudyRow>& rows) {
   std::string text = "specimen,row,replicate,seed";
   for (const auto& f : plan.factors) text += "," + f.name + "," + f.name + "_code";
   text +=
-      ",status,particles,snapshot,cycle,height_mm,air_voids_pct,target_air_voids_pct,"
+      ",status,particles,take_snapshot,take_cycle,take_height_mm,air_voids_pct,target_air_voids_"
+      "pct,"
       "target_bracketed,hi_vertical,hi_lateral,final_air_voids_pct,final_cycle,wall_seconds";
   for (int i = 0; i < plan.layers; ++i) text += fmt::format(",vertical_pct_{}", i);
   for (int i = 0; i < plan.regions; ++i) text += fmt::format(",lateral_pct_{}", i);
