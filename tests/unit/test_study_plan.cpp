@@ -84,6 +84,7 @@ diameter_mm = [100, 150, 175]
 
 TEST(StudyPlan, RowsWithLabelledLevels) {
   TempDir dir;
+  std::ofstream(dir.path / "vib.toml") << "[scenario]\nprotocol = \"vibratory\"\n";
   const StudyPlan plan = parse(dir, R"(
 [study]
 base = "base.toml"
@@ -91,7 +92,7 @@ replicates = 2
 [factors.method]
 key = "scenario.protocol"
 levels.sgc = { code = 1 }
-levels.vibratory = { code = 2, set = ["vibratory.frequency_vpm=3600"] }
+levels.vibratory = { code = 2, set = ["vibratory.speed_vpm=3600"], base = "vib.toml" }
 [factors.ca_ratio]
 key = "mix.file"
 levels."0.4" = { value = "../mixes/ca-0.4.toml" }
@@ -124,7 +125,10 @@ rows = [3, 12]
   EXPECT_EQ(specimens[2].codes.at("shape"), 1.0);
   const auto& o = specimens[2].overrides;
   EXPECT_TRUE(contains(o, "scenario.protocol=\"vibratory\""));
-  EXPECT_TRUE(contains(o, "vibratory.frequency_vpm=3600"));
+  EXPECT_TRUE(contains(o, "vibratory.speed_vpm=3600"));
+  EXPECT_EQ(fs::path(specimens[2].baseScenario).filename(), "vib.toml");  // the level's base
+  EXPECT_EQ(fs::path(specimens[0].baseScenario).filename(), "base.toml");
+  EXPECT_EQ(baseScenarios(plan).size(), 2u);
   EXPECT_TRUE(contains(o, "mix.file=\"../mixes/ca-0.4.toml\""));  // quoted: starts with '.'
   EXPECT_TRUE(contains(o, "mold.shape=box"));
   ASSERT_EQ(plan.correlations.size(), 1u);
