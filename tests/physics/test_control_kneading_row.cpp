@@ -46,6 +46,8 @@ TEST(KneadingRow, LoadedPlateCarriesTheWheelLoadOthersTheirRestLoad) {
   parameters.seatLoad_N = kRest;
   parameters.plateArea_m2 = kWidth * 0.1;
   parameters.contactStiffness_N_per_m = kStiffness;
+  parameters.rowStart_m = x0;
+  parameters.plateWidth_m = kWidth;
   parameters.wheel.cyclePeriod_s = 0.08;  // 10 ms (1000 steps) per plate
   parameters.wheel.startTime_s = 0.01;
   const control::KneadingRow row(plates, parameters);

@@ -38,6 +38,10 @@ struct KneadingRowParameters {
   // gain × its target load: at the full speed cap a lightly loaded plate would overshoot its
   // rest load on touching, rebound and chatter.
   double contactStiffness_N_per_m = 0.0;
+  // Where the row lies along x (m): plate i spans rowStart + i·plateWidth … + plateWidth. Used to
+  // find each plate's contacts in one pass over the particles (0 width: every plate scans all).
+  double rowStart_m = 0.0;
+  double plateWidth_m = 0.0;
   WheelSchedule wheel;
 };
 
@@ -59,6 +63,9 @@ class KneadingRow {
   const KneadingRowParameters& parameters() const { return parameters_; }
 
  private:
+  // Σ k of the particles touching each plate's face now (N/m).
+  std::vector<double> contactStiffness(const Scene& scene) const;
+
   std::vector<KneadingPlate> plates_;
   KneadingRowParameters parameters_;
 };

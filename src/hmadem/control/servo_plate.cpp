@@ -35,10 +35,13 @@ double ServoPlate::contactStiffness(const Scene& scene) const {
 }
 
 void ServoPlate::operator()(Scene& scene) const {
+  drive(scene, contactStiffness(scene));
+}
+
+void ServoPlate::drive(Scene& scene, double k) const {
   const double vMax = parameters_.maxSpeed_mm_s * units::mm;
   const double error = parameters_.targetForce_N() - load_N(scene);  // > 0: push harder
-  const double k = contactStiffness(scene);
-  double speed = vMax;  // downward speed
+  double speed = vMax;                                               // downward speed
   if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -vMax, vMax);
   Wall& wall = scene.walls[wall_];
   wall.velocity = Vec3(0.0, 0.0, -speed);

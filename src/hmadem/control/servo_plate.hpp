@@ -33,6 +33,8 @@ class ServoPlate {
   // A wall driver: sets the platen's vertical velocity for this step (x and y velocity zero,
   // angular velocity untouched, so a gyration driver added after it can tilt and turn it).
   void operator()(Scene& scene) const;
+  // The same rule with Σ k given (N/m), for a driver that has found the contacts itself.
+  void drive(Scene& scene, double contactStiffness_N_per_m) const;
 
   // Vertical load on the platen from the last step (N) and the pressure it means (Pa).
   double load_N(const Scene& scene) const;

@@ -75,6 +75,8 @@ KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneadi
     largest = std::max(largest, scene.particles.radius[p]);
   }
   parameters.contactStiffness_N_per_m = maxStiffness(scene.wallLaw, 2.0 * largest);
+  parameters.plateWidth_m = kneading.plateWidth_mm * units::mm;
+  parameters.rowStart_m = -0.5 * parameters.plateWidth_m * kneading.plates;  // as layPlates
   parameters.wheel.cyclePeriod_s = kneading.cyclePeriod_s;
   // Seating: the wheel starts after seat_time_s; until then every plate is pushed by the seating
   // load (at least its weight), so each comes down onto the particles under it.
