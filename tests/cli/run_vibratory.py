@@ -137,6 +137,19 @@ if r.returncode == 0:
     check(b["vibratory"]["vibration_force_N"] == 5000.0, "force in newtons taken as given")
     check(b["final"]["cycle"] == 3, f"0.05 s = 3 cycles ({b['final']['cycle']})")
 
+# Stop at a height: the head passes 0.5 mm below its seated height within 0.25 s (it reached
+# about 2.5 mm below in the run above), so the run stops there, before the time is up.
+if len(heights) > 2:
+    stop = heights[0] - 0.5
+    r = run("run", write("stop.toml", SCENARIO.replace("[vibratory]", f"[vibratory]\nstop_height_mm = {stop:.4f}")),
+            "-o", "stop", "--threads", "2")
+    check(r.returncode == 0, f"height-stop run exits 0 (got {r.returncode})")
+    if r.returncode == 0:
+        st = json.load(open("stop/summary.json"))
+        check(st.get("stop_reason") == "height", f"stops at the height ({st.get('stop_reason')})")
+        check(st["final"]["height_mm"] <= stop + 1e-9, f"final height {st['final']['height_mm']} <= {stop}")
+        check(st["final"]["cycle"] < 15, f"before the time is up (cycle {st['final']['cycle']})")
+
 # Bad values: exit 2, the key named, nothing written.
 cases = [
     (SCENARIO.replace("eccentric_setting = 3", "eccentric_setting = 7"), ["vibratory.eccentric_setting", "[1, 6]"]),
