@@ -35,6 +35,10 @@ double ServoPlate::contactStiffness(const Scene& scene) const {
 }
 
 void ServoPlate::operator()(Scene& scene) const {
+  drive(scene, contactStiffness(scene));
+}
+
+void ServoPlate::drive(Scene& scene, double k) const {
   Wall& wall = scene.walls[wall_];
   double vMax = parameters_.maxSpeed_mm_s * units::mm;
   if (parameters_.maxStrainRate_1_s > 0.0) {
@@ -42,8 +46,7 @@ void ServoPlate::operator()(Scene& scene) const {
     vMax = std::min(vMax, parameters_.maxStrainRate_1_s * height);
   }
   const double error = parameters_.targetForce_N() - load_N(scene);  // > 0: push harder
-  const double k = contactStiffness(scene);
-  double speed = vMax;  // downward speed
+  double speed = vMax;                                               // downward speed
   if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -vMax, vMax);
   wall.velocity = Vec3(0.0, 0.0, -speed);
 }
