@@ -31,6 +31,10 @@ VIBRATORY = {
                                    "vibratory.record_cycles=3"]) for s in (1, 2, 4, 5)},
     **{f"v_vpm{v}": ("vibratory", [f"vibratory.speed_vpm={v}.0", "vibratory.time_s=0.5",
                                    "vibratory.record_cycles=3"]) for v in (1800, 5400)},
+    # A real eccentric vibrator's force grows as f²: setting 3's 8455 N at 3600 vpm scaled.
+    **{f"v_f2_{v}": ("vibratory", [f"vibratory.speed_vpm={v}.0", f"vibratory.vibration_force_N={f}",
+                                   "vibratory.time_s=0.5", "vibratory.record_cycles=3"])
+       for v, f in ((1800, 2113.75), (5400, 19023.75))},
 }
 KNEADING = {
     "k_passes600": ("kneading", ["kneading.plate_pressure_kPa=600.0", "kneading.passes=20"]),
@@ -105,6 +109,11 @@ def plot_vibratory(out):
         t = [x - c["time_s"][0] for x in c["time_s"]]
         n = [i for i, x in enumerate(t) if x <= 0.5 + 1e-6]
         axes[2].plot([t[i] for i in n], [delta(c)[i] for i in n], "o-", ms=3, label=f"{v} vpm")
+    for v, name in ((1800, "v_f2_1800"), (5400, "v_f2_5400")):
+        c = read_curve(out, name)
+        if c:
+            t = [x - c["time_s"][0] for x in c["time_s"]]
+            axes[2].plot(t, delta(c), "s--", ms=3, label=f"{v} vpm, F_vib ∝ f²")
     axes[2].set(xlabel="vibration time (s)", ylabel="change of air voids (points)", title="setting 3")
     axes[2].legend()
     fig.tight_layout()
