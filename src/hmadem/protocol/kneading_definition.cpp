@@ -78,8 +78,6 @@ KneadingDefinition readKneading(io::ScenarioReader& reader, const SceneDefinitio
   d.servoGain = reader.number("kneading.servo_gain", Range::openClosed(0.0, 1.0), d.servoGain);
   d.servoMaxSpeed_mm_s =
       reader.number("kneading.servo_max_speed_mm_s", Range::open(0.0, 1e5), d.servoMaxSpeed_mm_s);
-  d.settleMassScale =
-      reader.number("kneading.settle_mass_scale", Range::closed(1.0, 1e12), d.settleMassScale);
   d.massScale = scene.engine.inertialMassScale;
 
   const double largest_mm = scene.particles.diameterMax_mm;

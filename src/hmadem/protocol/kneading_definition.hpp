@@ -34,7 +34,6 @@ struct KneadingDefinition {
   double platenGap_mm = 1.0;     // each plate starts this far above the packing under it
   double seatTime_s = 0.1;       // seating before the wheel starts
   double massScale = 1.0;        // [engine] inertial_mass_scale, for the compaction
-  double settleMassScale = 1.0;  // settling under gravity
   double widthOfBox_mm = 100.0;  // the box width the plates span (from [mold])
   double plateArea_m2() const;
 };

@@ -33,12 +33,12 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   SceneDefinition definition = readSceneDefinition(reader);
   const SettleDefinition settleDefinition = readSettle(reader);
   const KneadingDefinition kneading = readKneading(reader, definition);
-  reader.finish();  // every key checked before any work starts
-  definition.engine.inertialMassScale = kneading.settleMassScale;
+  reader.finish();                            // every key checked before any work starts
+  definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
   RunOutput output(options.outputDir, options.force, kneadingCurveColumns());
   const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
-  RunOutput settleOutput(settleDir, false, {});
+  RunOutput settleOutput(settleDir, options.force, {});
   output.log().print("hmadem run {} (protocol kneading, seed {}, {} threads)", options.scenarioFile,
                      definition.seed, omp_get_max_threads());
   const double area = definition.mold.crossSection_m2();

@@ -51,8 +51,6 @@ VibratoryDefinition readVibratory(io::ScenarioReader& reader, const SceneDefinit
       reader.number("vibratory.servo_max_speed_mm_s", Range::open(0.0, 1e4), d.servo.maxSpeed_mm_s);
   d.servo.pressure_kPa = d.staticPressure_kPa;
   d.servo.area_m2 = scene.mold.crossSection_m2();
-  d.settleMassScale =
-      reader.number("vibratory.settle_mass_scale", Range::closed(1.0, 1e12), d.settleMassScale);
   d.massScale = scene.engine.inertialMassScale;
 
   const double largest_mm = scene.particles.diameterMax_mm;

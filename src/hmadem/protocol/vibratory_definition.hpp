@@ -36,7 +36,6 @@ struct VibratoryDefinition {
   // Density scaling: none unless [engine] inertial_mass_scale is given, and then the head's
   // inertia is scaled with the particles' (docs/validation/vibratory.md).
   double massScale = 1.0;
-  double settleMassScale = 1.0;
 
   double frequency_Hz() const { return speed_vpm / 60.0; }
   double amplitude_N() const;  // F_vib: vibrationForce_N, or vibrators × table 5.1
