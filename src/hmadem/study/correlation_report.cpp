@@ -124,24 +124,29 @@ std::string correlationsMarkdown(const std::vector<CorrelationReport>& reports) 
                         r.name, fmt::format("{}", fmt::join(r.rows, ", ")), r.variables[0],
                         r.variables[1], r.variables[2]);
     for (std::size_t i = 0; i < r.table.size(); ++i) {
+      // SPSS prints r = 1 and no significance on the diagonal.
       const auto cells = [&](auto&& cell) {
         std::string s;
-        for (const auto& c : r.table[i]) s += " " + cell(c) + " |";
+        for (std::size_t j = 0; j < r.table[i].size(); ++j)
+          s += " " + cell(r.table[i][j], i == j) + " |";
         return s;
       };
       const std::string& name = r.variables[i];
-      text += fmt::format("| {} | Pearson correlation |{}\n", name, cells([&](const auto& c) {
-                            return fixed(c.pearson_r, 3) + stars(c.p_two_tailed);
+      text += fmt::format(
+          "| {} | Pearson correlation |{}\n", name, cells([&](const auto& c, bool diagonal) {
+            return diagonal ? std::string("1") : fixed(c.pearson_r, 3) + stars(c.p_two_tailed);
+          }));
+      text += fmt::format("| | Sig. (2-tailed) |{}\n", cells([&](const auto& c, bool diagonal) {
+                            return diagonal ? std::string() : fixed(c.p_two_tailed, 3);
                           }));
-      text += fmt::format("| | Sig. (2-tailed) |{}\n",
-                          cells([&](const auto& c) { return fixed(c.p_two_tailed, 3); }));
-      text += fmt::format("| | Sum of squares and cross-products |{}\n", cells([&](const auto& c) {
-                            return fmt::format("{:.4g}", c.cross_products);
+      text += fmt::format(
+          "| | Sum of squares and cross-products |{}\n",
+          cells([&](const auto& c, bool) { return fmt::format("{:.4g}", c.cross_products); }));
+      text += fmt::format("| | Covariance |{}\n", cells([&](const auto& c, bool) {
+                            return fmt::format("{:.4g}", c.covariance);
                           }));
-      text +=
-          fmt::format("| | Covariance |{}\n",
-                      cells([&](const auto& c) { return fmt::format("{:.4g}", c.covariance); }));
-      text += fmt::format("| | N |{}\n", cells([&](const auto& c) { return std::to_string(c.n); }));
+      text += fmt::format("| | N |{}\n",
+                          cells([&](const auto& c, bool) { return std::to_string(c.n); }));
     }
   }
   return text;
