@@ -17,17 +17,6 @@
 #include "hmadem/protocol/settle_stage.hpp"
 
 namespace hmadem::protocol {
-namespace {
-
-// Out of line: g++ 12 warns (maybe-uninitialized) when it inlines this next to the try block.
-[[gnu::noinline]] nlohmann::json settleSummary(const SettleResult& s) {
-  return {{"settled", s.settled},
-          {"time_s", s.time_s},
-          {"kinetic_energy_ratio", s.kineticEnergyRatio},
-          {"height_mm", units::toMm(s.height_m)}};
-}
-
-}  // namespace
 
 int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   SceneDefinition definition = readSceneDefinition(reader);
@@ -36,11 +25,9 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   reader.finish();                            // every key checked before any work starts
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
-  RunOutput output(options.outputDir, options.force, kneadingCurveColumns());
-  const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
-  RunOutput settleOutput(settleDir, options.force, {});
-  output.log().print("hmadem run {} (protocol kneading, seed {}, {} threads)", options.scenarioFile,
-                     definition.seed, omp_get_max_threads());
+  CompactionOutputs outputs(options, kneadingCurveColumns(), "kneading", definition.seed);
+  RunOutput& output = outputs.output;
+  RunOutput& settleOutput = outputs.settle;
   const double area = definition.mold.crossSection_m2();
   output.log().print(
       "kneading: box {:.0f} x {:.0f} mm, {} plates, wheel {:.1f} N = {:.1f} kPa, speed setting "
@@ -85,19 +72,10 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   output.writeSpecimen(scene);
   output.progress().finish();
 
-  io::RunSummary summary;
-  summary.protocol = "kneading";
-  summary.particles = static_cast<std::int64_t>(scene.particles.size());
-  summary.steps = static_cast<std::int64_t>(scene.step);
-  summary.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.final = {last.height_mm, last.air_voids_pct, 100.0 - last.air_voids_pct,
-                   static_cast<double>(last.pass)};
-  nlohmann::json json = io::toJson(summary);
-  json.update(extra);
-  if (!json.contains("status")) json["status"] = "done";
-  json["stop_reason"] = result.stopReason;
-  json["final"]["pressure_kPa"] = last.pressure_kPa;
+  const CompactionEnd end{"kneading",        static_cast<double>(last.pass),
+                          last.height_mm,    last.air_voids_pct,
+                          last.pressure_kPa, result.stopReason};
+  nlohmann::json json = compactionSummary(sim, definition, end, settled, start, extra);
   json["final"]["height_min_mm"] = last.heightMin_mm;
   json["final"]["height_max_mm"] = last.heightMax_mm;
   json["start"] = result.curve.empty()
@@ -115,19 +93,10 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
                       {"seat_pressure_kPa", kneading.seatPressure_kPa},
                       {"passes", kneading.passes},
                       {"plate_sides", kneading.plateSides}};
-  json["inertial_mass_scale"] = scene.inertialMassScale;
-  json["settle"] = settleSummary(settled);
-  json["time_step_s"] = scene.dt;
-  json["simulated_time_s"] = scene.time;
-  json["threads"] = omp_get_max_threads();
-  json["seed"] = definition.seed;
-  json["specimen"] = specimenJson(definition.mold, last.height_mm, frame.ratios);
-  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
-  json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print("done: {} steps in {:.3g} s, {} passes, height {:.2f} mm, air voids {:.2f} %",
-                     summary.steps, summary.wall_seconds, last.pass, last.height_mm,
-                     last.air_voids_pct);
+                     json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(),
+                     last.pass, last.height_mm, last.air_voids_pct);
   return code;
 }
 

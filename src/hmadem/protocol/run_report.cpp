@@ -1,6 +1,12 @@
 #include "hmadem/protocol/run_report.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
+
+#include <filesystem>
+
+#include "hmadem/core/units.hpp"
+#include "hmadem/io/summary_json.hpp"
 
 namespace hmadem::protocol {
 
@@ -18,6 +24,58 @@ nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsR
   j["fine_to_coarse"] = ratios.fineToCoarse;
   j["binder_to_coarse"] = ratios.binderToCoarse;
   return j;
+}
+
+nlohmann::json settleJson(const SettleResult& s) {
+  return {{"settled", s.settled},
+          {"time_s", s.time_s},
+          {"kinetic_energy_ratio", s.kineticEnergyRatio},
+          {"height_mm", units::toMm(s.height_m)}};
+}
+
+nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& definition,
+                                 const CompactionEnd& end, const SettleResult& settled,
+                                 std::chrono::steady_clock::time_point start,
+                                 const nlohmann::json& extra) {
+  const Scene& scene = sim.scene();
+  io::RunSummary summary;
+  summary.protocol = end.protocol;
+  summary.particles = static_cast<std::int64_t>(scene.particles.size());
+  summary.steps = static_cast<std::int64_t>(scene.step);
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.final = {end.height_mm, end.airVoids_pct, 100.0 - end.airVoids_pct, end.cycle};
+  nlohmann::json json = io::toJson(summary);
+  json.update(extra);
+  if (!json.contains("status")) json["status"] = "done";
+  json["stop_reason"] = end.stopReason;
+  json["final"]["pressure_kPa"] = end.pressure_kPa;
+  json["settle"] = settleJson(settled);
+  json["time_step_s"] = scene.dt;
+  json["simulated_time_s"] = scene.time;
+  json["threads"] = omp_get_max_threads();
+  json["seed"] = definition.seed;
+  json["inertial_mass_scale"] = scene.inertialMassScale;
+  const VoidsRatios ratios{definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  json["specimen"] = specimenJson(definition.mold, end.height_mm, ratios);
+  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
+  json["neighbour_builds"] = sim.neighborGrid().builds();
+  return json;
+}
+
+namespace {
+std::string settleFolder(const std::string& outputDir) {
+  return (std::filesystem::path(outputDir) / "settle").string();
+}
+}  // namespace
+
+CompactionOutputs::CompactionOutputs(const RunOptions& options,
+                                     std::vector<std::string> curveColumns,
+                                     const std::string& protocol, std::uint64_t seed)
+    : output(options.outputDir, options.force, std::move(curveColumns)),
+      settle(settleFolder(options.outputDir), options.force, {}) {
+  output.log().print("hmadem run {} (protocol {}, seed {}, {} threads)", options.scenarioFile,
+                     protocol, seed, omp_get_max_threads());
 }
 
 int reportInstability(const InstabilityError& error, RunOutput& output,

@@ -38,14 +38,6 @@ nlohmann::json atGyration(const SgcResult& result, int n) {
   return nullptr;
 }
 
-// Out of line: g++ 12 warns (maybe-uninitialized) when it inlines this next to the try block.
-[[gnu::noinline]] nlohmann::json settleJson(const SettleResult& s) {
-  return {{"settled", s.settled},
-          {"time_s", s.time_s},
-          {"kinetic_energy_ratio", s.kineticEnergyRatio},
-          {"height_mm", units::toMm(s.height_m)}};
-}
-
 }  // namespace
 
 int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
@@ -60,11 +52,9 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
     sgc.servo.maxStrainRate_1_s = quasiStaticStrainRate(sgc, definition, compactionScale);
   }
 
-  RunOutput output(options.outputDir, options.force, sgcCurveColumns());
-  const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
-  RunOutput settleOutput(settleDir, options.force, {});
-  output.log().print("hmadem run {} (protocol sgc, seed {}, {} threads)", options.scenarioFile,
-                     definition.seed, omp_get_max_threads());
+  CompactionOutputs outputs(options, sgcCurveColumns(), "sgc", definition.seed);
+  RunOutput& output = outputs.output;
+  RunOutput& settleOutput = outputs.settle;
   output.log().print(
       "sgc: {} mass scale {:.4g}, platen strain rate at most {:.3g} 1/s, angle {:.3g} deg, {:.3g} "
       "gyr/min, {} kinematics",
@@ -107,20 +97,14 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   output.writeSpecimen(scene);
   output.progress().finish();
 
-  io::RunSummary summary;
-  summary.protocol = "sgc";
-  summary.particles = static_cast<std::int64_t>(scene.particles.size());
-  summary.steps = static_cast<std::int64_t>(scene.step);
-  summary.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.final = {last.height_mm, last.air_voids_pct, 100.0 - last.air_voids_pct,
-                   static_cast<double>(last.gyration)};
-  nlohmann::json json = io::toJson(summary);
-  json.update(extra);
-  if (!json.contains("status")) json["status"] = "done";
-  json["stop_reason"] = result.stopReason;
+  const CompactionEnd end{"sgc",
+                          static_cast<double>(last.gyration),
+                          last.height_mm,
+                          last.air_voids_pct,
+                          last.pressure_kPa,
+                          result.stopReason};
+  nlohmann::json json = compactionSummary(sim, definition, end, settled, start, extra);
   json["final"]["air_voids_particles_pct"] = last.air_voids_particles_pct;
-  json["final"]["pressure_kPa"] = last.pressure_kPa;
   json["n_ini"] = atGyration(result, sgc.nIni);
   json["n_des"] = atGyration(result, sgc.nDes);
   json["n_max"] = atGyration(result, sgc.nMax);
@@ -143,18 +127,11 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
                           {"max_kinetic_to_work", result.maxKineticToWork},
                           {"warnings", result.quasiStaticWarnings},
                           {"passed", result.quasiStaticWarnings == 0}};
-  json["settle"] = settleJson(settled);
-  json["time_step_s"] = scene.dt;
-  json["simulated_time_s"] = scene.time;
-  json["threads"] = omp_get_max_threads();
-  json["seed"] = definition.seed;
-  json["specimen"] = specimenJson(definition.mold, last.height_mm, frame.ratios);
-  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
-  json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print(
       "done: {} steps in {:.3g} s, {} gyrations, height {:.2f} mm, air voids {:.2f} %",
-      summary.steps, summary.wall_seconds, last.gyration, last.height_mm, last.air_voids_pct);
+      json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(), last.gyration,
+      last.height_mm, last.air_voids_pct);
   return code;
 }
 

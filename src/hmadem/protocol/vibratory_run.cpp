@@ -17,17 +17,6 @@
 #include "hmadem/protocol/vibratory_protocol.hpp"
 
 namespace hmadem::protocol {
-namespace {
-
-// Out of line: g++ 12 warns (maybe-uninitialized) when it inlines this next to the try block.
-[[gnu::noinline]] nlohmann::json settleSummary(const SettleResult& s) {
-  return {{"settled", s.settled},
-          {"time_s", s.time_s},
-          {"kinetic_energy_ratio", s.kineticEnergyRatio},
-          {"height_mm", units::toMm(s.height_m)}};
-}
-
-}  // namespace
 
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
   SceneDefinition definition = readSceneDefinition(reader);
@@ -36,11 +25,9 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
   reader.finish();                            // every key checked before any work starts
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
-  RunOutput output(options.outputDir, options.force, vibratoryCurveColumns());
-  const std::string settleDir = (std::filesystem::path(options.outputDir) / "settle").string();
-  RunOutput settleOutput(settleDir, options.force, {});
-  output.log().print("hmadem run {} (protocol vibratory, seed {}, {} threads)",
-                     options.scenarioFile, definition.seed, omp_get_max_threads());
+  CompactionOutputs outputs(options, vibratoryCurveColumns(), "vibratory", definition.seed);
+  RunOutput& output = outputs.output;
+  RunOutput& settleOutput = outputs.settle;
   const double area = definition.mold.crossSection_m2();
   output.log().print(
       "vibratory: static {:.2f} kPa ({:.1f} N), vibration {:.1f} N ({}), {:.4g} vpm, head {:.3g} "
@@ -87,18 +74,9 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
   output.writeSpecimen(scene);
   output.progress().finish();
 
-  io::RunSummary summary;
-  summary.protocol = "vibratory";
-  summary.particles = static_cast<std::int64_t>(scene.particles.size());
-  summary.steps = static_cast<std::int64_t>(scene.step);
-  summary.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.final = {last.height_mm, last.air_voids_pct, 100.0 - last.air_voids_pct, last.cycle};
-  nlohmann::json json = io::toJson(summary);
-  json.update(extra);
-  if (!json.contains("status")) json["status"] = "done";
-  json["stop_reason"] = result.stopReason;
-  json["final"]["pressure_kPa"] = last.pressure_kPa;
+  const CompactionEnd end{"vibratory",        last.cycle,        last.height_mm,
+                          last.air_voids_pct, last.pressure_kPa, result.stopReason};
+  nlohmann::json json = compactionSummary(sim, definition, end, settled, start, extra);
   json["final"]["time_s"] = last.cycle / vibratory.frequency_Hz();
   json["start"] = result.curve.empty()
                       ? nlohmann::json(nullptr)
@@ -116,19 +94,11 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
                        {"time_s", vibratory.time_s},
                        {"preloaded", result.preloaded},
                        {"preload_time_s", result.preload_time_s}};
-  json["inertial_mass_scale"] = scene.inertialMassScale;
-  json["settle"] = settleSummary(settled);
-  json["time_step_s"] = scene.dt;
-  json["simulated_time_s"] = scene.time;
-  json["threads"] = omp_get_max_threads();
-  json["seed"] = definition.seed;
-  json["specimen"] = specimenJson(definition.mold, last.height_mm, frame.ratios);
-  if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
-  json["neighbour_builds"] = sim.neighborGrid().builds();
   io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print(
       "done: {} steps in {:.3g} s, {:.4g} cycles, height {:.2f} mm, air voids {:.2f} %",
-      summary.steps, summary.wall_seconds, last.cycle, last.height_mm, last.air_voids_pct);
+      json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(), last.cycle,
+      last.height_mm, last.air_voids_pct);
   return code;
 }
 
