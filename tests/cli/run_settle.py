@@ -7,16 +7,16 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from cli_support import Checks, run_command, write  # noqa: E402
+
 hmadem, source = sys.argv[1], sys.argv[2]
-failures = []
-checks = [0]
+check = Checks("run_settle")
 
 
-def check(condition, what):
-    checks[0] += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what)
+def run(*args):
+    return run_command(hmadem, *args)
+
 
 
 SCENARIO = """
@@ -42,14 +42,6 @@ snapshot_interval_s = 0.2
 """
 
 
-def write(name, text):
-    with open(name, "w") as f:
-        f.write(text)
-    return name
-
-
-def run(*args):
-    return subprocess.run([hmadem, *args], capture_output=True, text=True, timeout=600)
 
 
 scenario = write("settle.toml", SCENARIO)
@@ -138,5 +130,4 @@ check(r.returncode == 2, "missing scenario file: exit 2")
 r = run("run", "--help")
 check(r.returncode == 0 and "--set" in r.stdout and "--threads" in r.stdout, "run --help explains options")
 
-print(f"run_settle: {checks[0] - len(failures)} of {checks[0]} checks passed")
-sys.exit(1 if failures else 0)
+check.finish()

@@ -11,16 +11,16 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from cli_support import Checks, run_command, write  # noqa: E402
+
 hmadem, source = sys.argv[1], sys.argv[2]
-failures = []
-checks = [0]
+check = Checks("run_vibratory")
 
 
-def check(condition, what):
-    checks[0] += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what)
+def run(*args):
+    return run_command(hmadem, *args)
+
 
 
 with open(os.path.join(source, "examples/mixes/sma-19.toml")) as f:
@@ -55,14 +55,6 @@ record_cycles = 1
 """
 
 
-def write(name, text):
-    with open(name, "w") as f:
-        f.write(text)
-    return name
-
-
-def run(*args):
-    return subprocess.run([hmadem, *args], capture_output=True, text=True, timeout=600)
 
 
 scenario = write("vib.toml", SCENARIO)
@@ -169,5 +161,4 @@ for k, (text, words) in enumerate(cases):
         check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()[-300:]}")
     check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
 
-print(f"run_vibratory: {checks[0] - len(failures)} of {checks[0]} checks passed")
-sys.exit(1 if failures else 0)
+check.finish()

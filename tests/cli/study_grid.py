@@ -12,16 +12,13 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from cli_support import Checks, run_command, write  # noqa: E402
+
 hmadem, source = sys.argv[1], sys.argv[2]
-failures = []
-checks = [0]
+check = Checks("study_grid")
+run = run_command
 
-
-def check(condition, what):
-    checks[0] += 1
-    if not condition:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 os.makedirs("mixes", exist_ok=True)
@@ -57,9 +54,6 @@ height_mm = [60, 80]
 with open("plan.toml", "w") as f:
     f.write(PLAN)
 
-
-def run(*args, env=None):
-    return subprocess.run([*args], capture_output=True, text=True, timeout=600, env=env)
 
 
 r = run(hmadem, "study", "plan.toml", "-o", "study", "--jobs", "2")
@@ -164,5 +158,4 @@ if mpirun:
 else:
     print("mpirun not installed: MPI part skipped")
 
-print(f"study_grid: {checks[0] - len(failures)} of {checks[0]} checks passed")
-sys.exit(1 if failures else 0)
+check.finish()
