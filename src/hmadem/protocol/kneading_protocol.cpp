@@ -132,18 +132,8 @@ KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneadi
         "({:.1f} kPa)",
         pass, s.height_mm, s.heightMin_mm, s.heightMax_mm, s.air_voids_pct, s.wheelLoad_N,
         s.pressure_kPa);
-    const double wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    io::ProgressState state;
-    state.stage = "knead";
-    state.fraction = std::min(1.0, static_cast<double>(pass) / kneading.passes);
-    state.cycle = pass;
-    state.height_mm = s.height_mm;
-    state.air_voids_pct = s.air_voids_pct;
-    state.steps = static_cast<std::int64_t>(scene.step);
-    state.steps_per_second =
-        wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
-    output.progress().update(state);
+    output.showProgress(scene, "knead", static_cast<double>(pass) / kneading.passes, pass,
+                        s.height_mm, s.air_voids_pct, startStep, wallStart);
     result.curve.push_back(s);
     loadSum = 0.0;
     samples = 0;

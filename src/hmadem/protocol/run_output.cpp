@@ -1,5 +1,7 @@
 #include "hmadem/protocol/run_output.hpp"
 
+#include <algorithm>
+
 #include "hmadem/io/specimen_writer.hpp"
 #include "hmadem/io/vtk_writer.hpp"
 
@@ -32,6 +34,23 @@ void RunOutput::record(const CurveRow& row) {
       row.air_voids_pct, row.gmm_pct, row.pressure_kPa, row.kinetic_energy_J};
   values.insert(values.end(), row.extra.begin(), row.extra.end());
   curve_.row(values);
+}
+
+void RunOutput::showProgress(const Scene& scene, const char* stage, double fraction, double cycle,
+                             double height_mm, double airVoids_pct, std::uint64_t startStep,
+                             std::chrono::steady_clock::time_point wallStart) {
+  const double wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  io::ProgressState state;
+  state.stage = stage;
+  state.fraction = std::min(1.0, fraction);
+  state.cycle = cycle;
+  state.height_mm = height_mm;
+  state.air_voids_pct = airVoids_pct;
+  state.steps = static_cast<std::int64_t>(scene.step);
+  state.steps_per_second =
+      wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
+  progress_.update(state);
 }
 
 int RunOutput::snapshot(const Scene& scene, double cycle, double height_mm) {

@@ -2,6 +2,8 @@
 // The output folder of a run (DESIGN.md "Interfaces"): curve.csv, summary.json, snapshots/,
 // specimen.csv and log.txt, plus progress on the terminal. Every protocol writes through this.
 
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +38,11 @@ class RunOutput {
   // Writes snapshots/snapshot_NNNN.vtp and specimen_NNNN.csv with an index row.
   int snapshot(const Scene& scene, double cycle, double height_mm);
   void writeSpecimen(const Scene& scene);
+  // Where a stage stands, as one progress line; steps per second are counted from the stage's
+  // first step and wall-clock start.
+  void showProgress(const Scene& scene, const char* stage, double fraction, double cycle,
+                    double height_mm, double airVoids_pct, std::uint64_t startStep,
+                    std::chrono::steady_clock::time_point wallStart);
   const io::OutputDir& dir() const { return dir_; }
   io::RunLog& log() { return log_; }
   io::Progress& progress() { return progress_; }

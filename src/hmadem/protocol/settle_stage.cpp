@@ -111,16 +111,8 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
                    units::toKPa(pressure),
                    ke,
                    {}});
-    const double wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    io::ProgressState state;
-    state.stage = "settle";
-    state.fraction = std::min(1.0, elapsed / definition.maxTime_s);
-    state.height_mm = units::toMm(height);
-    state.air_voids_pct = voids;
-    state.steps = static_cast<std::int64_t>(scene.step);
-    state.steps_per_second = wallSeconds > 0.0 ? static_cast<double>(done) / wallSeconds : 0.0;
-    output.progress().update(state);
+    output.showProgress(scene, "settle", elapsed / definition.maxTime_s, 0.0, units::toMm(height),
+                        voids, startStep, wallStart);
 
     result.kineticEnergyRatio = ke / eRef;
     result.height_m = height;

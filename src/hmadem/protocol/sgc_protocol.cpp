@@ -149,18 +149,8 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
         cycle == std::floor(cycle)) {
       output.snapshot(scene, cycle, s.height_mm);
     }
-    const double wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    io::ProgressState state;
-    state.stage = "gyrate";
-    state.fraction = std::min(1.0, cycle / sgc.gyrations);
-    state.cycle = cycle;
-    state.height_mm = s.height_mm;
-    state.air_voids_pct = s.air_voids_pct;
-    state.steps = static_cast<std::int64_t>(scene.step);
-    state.steps_per_second =
-        wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
-    output.progress().update(state);
+    output.showProgress(scene, "gyrate", cycle / sgc.gyrations, cycle, s.height_mm, s.air_voids_pct,
+                        startStep, wallStart);
     result.curve.push_back(s);
     pressureSum = 0.0;
     samples = 0;

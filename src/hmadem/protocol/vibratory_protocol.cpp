@@ -104,18 +104,8 @@ VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vib
         "peak {:.1f} kPa, amplitude {:.3f} mm, lift-off {:.2f}",
         cycle, scene.time - t0, s.height_mm, s.air_voids_pct, s.pressure_kPa, s.maxPressure_kPa,
         s.amplitude_mm, s.liftOff);
-    const double wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    io::ProgressState state;
-    state.stage = "vibrate";
-    state.fraction = std::min(1.0, cycle / totalCycles);
-    state.cycle = cycle;
-    state.height_mm = s.height_mm;
-    state.air_voids_pct = s.air_voids_pct;
-    state.steps = static_cast<std::int64_t>(scene.step);
-    state.steps_per_second =
-        wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
-    output.progress().update(state);
+    output.showProgress(scene, "vibrate", cycle / totalCycles, cycle, s.height_mm, s.air_voids_pct,
+                        startStep, wallStart);
     result.curve.push_back(s);
     reactionSum = reactionMax = work = 0.0;
     zMin = zMax = h;

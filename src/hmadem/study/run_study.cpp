@@ -107,13 +107,13 @@ int runStudy(const StudyOptions& options) {
   }
 
   // This rank's share: specimen k belongs to rank k % size; finished ones are skipped.
-  std::vector<const SpecimenSpec*> todo;
+  std::vector<const SpecimenSpec*> pending;
   std::size_t mine = 0;
   for (const auto& s : specimens) {
     if (static_cast<int>(s.number % static_cast<std::size_t>(ranks.size())) != ranks.rank())
       continue;
     ++mine;
-    if (!specimenFinished(specimenDir(options.outputDir, s))) todo.push_back(&s);
+    if (!specimenFinished(specimenDir(options.outputDir, s))) pending.push_back(&s);
   }
   SpecimenRunSettings settings;
   settings.executable = options.executable;
@@ -125,29 +125,30 @@ int runStudy(const StudyOptions& options) {
   const std::string who =
       ranks.usesMpi() ? fmt::format("rank {}/{}: ", ranks.rank(), ranks.size()) : "";
   fmt::print("study: {}{} specimens ({} already finished), {} to run, {} at a time; base {}\n", who,
-             mine, mine - todo.size(), todo.size(), settings.jobs, plan.baseScenario);
+             mine, mine - pending.size(), pending.size(), settings.jobs, plan.baseScenario);
   std::fflush(stdout);
   const auto start = Clock::now();
   std::size_t finished = 0, failed = 0;
-  runSpecimens(todo, settings, [&](SpecimenRunResult& r) {
+  runSpecimens(pending, settings, [&](SpecimenRunResult& r) {
     finishSpecimen(r, plan, options.outputDir);
     ++finished;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const double eta =
-        elapsed / static_cast<double>(finished) * static_cast<double>(todo.size() - finished);
+        elapsed / static_cast<double>(finished) * static_cast<double>(pending.size() - finished);
     if (r.exitCode == 0) {
       const auto v = io::readJsonFile(
           (fs::path(specimenDir(options.outputDir, *r.spec)) / "voids.json").string());
       fmt::print(
           "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
           "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",
-          who, finished, todo.size(), r.spec->name, r.wall_seconds,
+          who, finished, pending.size(), r.spec->name, r.wall_seconds,
           v["air_voids_pct"].get<double>(), v["cycle"].get<double>(),
           v["hi_vertical"].get<double>(), v["hi_lateral"].get<double>(), eta);
     } else {
       ++failed;
       fmt::print("study: {}[{}/{}] {} FAILED (exit {}): {}; log {}/logs/{}.txt\n", who, finished,
-                 todo.size(), r.spec->name, r.exitCode, r.message, options.outputDir, r.spec->name);
+                 pending.size(), r.spec->name, r.exitCode, r.message, options.outputDir,
+                 r.spec->name);
     }
     std::fflush(stdout);
   });
