@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "hmadem/core/error.hpp"
+#include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/protocol/contact_verification.hpp"
 
@@ -76,6 +77,15 @@ ExitCode run(VerifyContactOptions& o) {
   j["stability_limit_s"] = s.stabilityLimit_s;
   j["particle_radius_m"] = s.radius_m;
   j["particle_mass_kg"] = s.mass_kg;
+  if (s.filmThickness_m > 0.0) {
+    j["film_thickness_um"] = s.filmThickness_m / units::um;
+    j["film_residual_um"] = s.filmResidual_m / units::um;
+    j["squeezable_film_m"] = s.allowance_m();
+    j["core_stiffness_N_per_m"] = s.coreStiffness_N_per_m;
+    j["simulated"] =
+        s.test == protocol::VerificationTest::Relaxation ? "force_N" : "film_compression_m";
+    j["analytic_kind"] = s.analyticIsBound ? "bound" : "closed_form";
+  }
   switch (s.test) {
     case protocol::VerificationTest::Relaxation:
       j["overlap_m"] = s.overlap_m;
@@ -149,6 +159,16 @@ void addVerifyContactCommand(CLI::App& root, CommandRunner& runner) {
   addOptional(cmd, "--mass", r.mass_kg,
               "mass of the free particle, kg (default: quasi-static, natural frequency 200× the "
               "fastest rate of the test)");
+  cmd->add_option_function<double>(
+      "--film-thickness-um", [&r](const double& v) { r.filmThickness_m = v * units::um; },
+      "creep or relaxation with a mastic film of this thickness on each particle, µm "
+      "(CoatedStoneLaw): the creep saturates at the squeezable film 2(t - t_r)");
+  cmd->add_option_function<double>(
+      "--film-residual-um", [&r](const double& v) { r.filmResidual_m = v * units::um; },
+      "with --film-thickness-um: residual film t_r on each particle where the stones bear, µm "
+      "(default 0)");
+  addOptional(cmd, "--core-stiffness", r.coreStiffness_N_per_m,
+              "with --film-thickness-um: stone-on-stone stiffness K_c, N/m (default 1000 K_m)");
   cmd->add_option("-o,--output", o->outputDir, "output folder")->required();
   cmd->add_flag("--overwrite", o->overwrite, "replace an existing verify.csv / summary.json");
   cmd->callback([o, &runner] { runner = [o] { return run(*o); }; });

@@ -32,11 +32,15 @@ MIX_FILES = {"superpave": "superpave-19.toml", "sma": "sma-19.toml"}
 
 def case(name, group, mix="superpave", cutoff=4.75, diameter=100.0, height=50.0, angle=1.25,
          kinematics="real", temperature=150, gyrations=50, inertial=5e-3, seed=2,
-         snapshots=None, safety=0.2, settle_scale=25.0, scale_from=None, same_as=None):
+         snapshots=None, safety=0.2, settle_scale=25.0, scale_from=None, same_as=None,
+         film=True, core_GPa=None, speed=30.0, residual_um=None):
+    """film: the mastic film of the coated-stone contact ([contact.film], defaults from the mix);
+    False is the bare Burgers law of the first version (the unlimited creep)."""
     return dict(name=name, group=group, mix=mix, cutoff=cutoff, diameter=diameter, height=height,
                 angle=angle, kinematics=kinematics, temperature=temperature, gyrations=gyrations,
                 inertial=inertial, seed=seed, snapshots=snapshots or [0, 8, gyrations],
-                safety=safety, settle_scale=settle_scale, scale_from=scale_from, same_as=same_as)
+                safety=safety, settle_scale=settle_scale, scale_from=scale_from, same_as=same_as,
+                film=film, core_GPa=core_GPa, speed=speed, residual_um=residual_um)
 
 
 # The small specimen: 100 mm mold, 50 mm at 4 % air voids, Superpave 19 cut at 4.75 mm (about 740
@@ -70,6 +74,11 @@ CASES = [
          snapshots=[0, 8, 50, 100, 160, 208]),
     case("table41-sma", "table41", mix="sma", cutoff=2.36, gyrations=208, inertial=1e-2,
          snapshots=[0, 8, 50, 100, 160, 208]),
+    # The mastic film (issue 13): the stone core's stiffness until the result stops moving, and
+    # the gyration speed (the air voids should follow gyrations, not seconds).
+    *[case(f"core-{e:g}", "core", core_GPa=e) for e in (0.1, 0.3, 1.0)],
+    *[case(f"speed-{v:g}", "speed", speed=v, gyrations=100) for v in (30.0, 60.0)],
+    case("smoke", "smoke", gyrations=10),
 ]
 
 
@@ -100,6 +109,13 @@ def write_inputs(c, inputs, study_dir):
     if c["scale_from"]:
         scale = summary_of(study_dir, c["scale_from"])["quasi_static"]["inertial_mass_scale"]
         scale_line = f"inertial_mass_scale = {scale!r}\n"
+    film_lines = ""
+    if c["film"]:
+        film_lines = "[contact.film]\n"
+        if c["residual_um"] is not None:
+            film_lines += f"residual_um = {c['residual_um']}\n"
+        if c["core_GPa"] is not None:
+            film_lines += f"[contact.core]\nyoungs_modulus_GPa = {c['core_GPa']}\n"
     scenario = f"""[scenario]
 protocol = "sgc"
 seed = {c['seed']}
@@ -117,7 +133,7 @@ eta1_MPa_s = {eta1}
 E2_MPa = {e2}
 eta2_MPa_s = {eta2}
 friction_angle_deg = 26.6
-[engine]
+{film_lines}[engine]
 time_step_safety = {c['safety']}
 {scale_line}[settle]
 max_time_s = 1.0
@@ -126,6 +142,7 @@ kinetic_energy_ratio = 1e-4
 mass_scale = {c['settle_scale']}
 [sgc]
 angle_deg = {c['angle']}
+speed_rpm = {c['speed']}
 kinematics = "{c['kinematics']}"
 gyrations = {c['gyrations']}
 n_ini = 8
@@ -203,6 +220,10 @@ def collect(cases, out, partial=False):
             "max_kinetic_to_work": s.get("quasi_static", {}).get("max_kinetic_to_work"),
             "quasi_static_warnings": s.get("quasi_static", {}).get("warnings"),
             "wall_seconds": s.get("wall_seconds"),
+            "film_um": s.get("film", {}).get("thickness_um"),
+            "residual_um": s.get("film", {}).get("residual_um"),
+            "core_GPa": s.get("film", {}).get("core_youngs_modulus_GPa"),
+            "speed_rpm": c["speed"],
         })
     for name, table in (("results.csv", rows), ("curves.csv", curves)):
         if not table:

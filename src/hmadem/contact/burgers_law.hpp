@@ -125,11 +125,30 @@ class BurgersLaw {
   ContactForce force(const ContactGeometry& g, ContactHistory& h,
                      const detail::BurgersStep& c) const;
 
+  // The two halves of force(), for laws built on this element (CoatedStoneLaw): `overlap` is what
+  // drives the element (here the overlap of the spheres; there the compression of the film) and
+  // `scale` is D = R_a + R_b in the continuum form, 1 in the direct form.
+  // touch: a new contact (eq. 2.38–2.40); advance: one step of eq. 2.28/2.37.
+  double scaleOf(double sumRadii) const { return parameters_.scaleWithRadii ? sumRadii : 1.0; }
+  ContactForce touch(double overlap, double scale, ContactHistory& h) const;
+  ContactForce advance(const ContactGeometry& g, double overlap, double scale, ContactHistory& h,
+                       const detail::BurgersStep& c) const;
+  // The step coefficients with the Maxwell dashpot's fluidity scaled by w in [0, 1]
+  // (1/C_m → w/C_m, in normal and shear alike): w = 0 locks the dashpot. One division.
+  detail::BurgersStep withMaxwellFluidity(const detail::BurgersStep& c, double w) const {
+    const double cHat = c.gainHat + invKmNormal_ + w * c.dt * invTwoCmNormal_;
+    detail::BurgersStep out = c;
+    out.invCHat = 1.0 / cHat;
+    out.dOverC = (cHat - 2.0 * invKmNormal_) * out.invCHat;
+    return out;
+  }
+
   // Contact parameters of this law for a contact with R_a + R_b = sumRadii (ignored in the
   // direct form): the oracles of the closed forms in rheology/burgers_model.hpp.
   BurgersElement normalElement(double sumRadii) const;
   BurgersElement shearElement(double sumRadii) const;
   double frictionCoefficient() const { return friction_; }
+  double filmThickness() const { return 0.0; }  // the mastic acts from the spheres' surfaces
   // Stiffness the engine's time step must resolve (contact_model.hpp): K_m in the normal mode;
   // in the tangential mode K_m/(2(1 + ν)) acting on 2/7 of the mass (see criticalTimeStep), i.e.
   // 3.5·K_m/(2(1 + ν)) on the full mass. The larger of the two.
@@ -177,19 +196,27 @@ inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& 
     h = ContactHistory{};
     return {};
   }
-  const double scale = parameters_.scaleWithRadii ? g.sumRadii : 1.0;
-  if (h.active == 0) {  // eq. 2.38–2.40: all of the first overlap is in the Maxwell spring
-    h = ContactHistory{};
-    h.active = 1;
-    h.overlap = g.overlap;
-    h.normalForce = kmNormal_ * scale * g.overlap;
-    return {h.normalForce, Vec3::Zero()};
-  }
+  const double scale = scaleOf(g.sumRadii);
+  if (h.active == 0) return touch(g.overlap, scale, h);
+  return advance(g, g.overlap, scale, h, c);
+}
+
+// Eq. 2.38–2.40: all of the first overlap is in the Maxwell spring.
+inline ContactForce BurgersLaw::touch(double overlap, double scale, ContactHistory& h) const {
+  h = ContactHistory{};
+  h.active = 1;
+  h.overlap = overlap;
+  h.normalForce = kmNormal_ * scale * overlap;
+  return {h.normalForce, Vec3::Zero()};
+}
+
+inline ContactForce BurgersLaw::advance(const ContactGeometry& g, double overlap, double scale,
+                                        ContactHistory& h, const detail::BurgersStep& c) const {
   const double invScale = parameters_.scaleWithRadii ? 1.0 / scale : 1.0;
   h.flags = 0;
 
   // Normal direction, driven by the signed change of overlap (eq. 2.36–2.37).
-  const double du = g.overlap - h.overlap;
+  const double du = overlap - h.overlap;
   double fn = (du + c.kelvinLoad * h.normalKelvin) * (scale * c.invCHat) - c.dOverC * h.normalForce;
   if (fn < 0.0 && !parameters_.allowTension) {
     fn = 0.0;  // no tension: the element carries zero force, the Kelvin part recovers freely
@@ -198,7 +225,7 @@ inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& 
   const double gain = c.gainHat * invScale;
   h.normalKelvin = c.kelvinDecay * h.normalKelvin + gain * (fn + h.normalForce);
   h.normalForce = fn;
-  h.overlap = g.overlap;
+  h.overlap = overlap;
 
   // Shear direction: same element with compliances 2(1 + ν) times larger, per component of the
   // tangential displacement increment; the carried state follows the contact frame.

@@ -22,13 +22,15 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
   std::visit(
       [&](const auto& law) {
         const auto step = law.step(dt);  // per-sweep coefficients, hoisted out of the loop
+        const double film = 2.0 * law.filmThickness();  // both coated particles' films
 #pragma omp parallel for schedule(static) if (count > kParallelThreshold)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
           const std::uint32_t i = pairs[k].i, j = pairs[k].j;
           const Vec3 d = x[i] - x[j];
           const double sum = r[i] + r[j];
+          const double reach = sum + film;
           const double distanceSquared = d.squaredNorm();
-          if (distanceSquared >= sum * sum || distanceSquared == 0.0) {
+          if (distanceSquared >= reach * reach || distanceSquared == 0.0) {
             if (history[k].active != 0) {  // a result is zero from the moment its pair separates
               history[k].active = 0;
               results[k] = PairContactResult{};
@@ -46,6 +48,7 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
           g.sumRadii = sum;
           g.effectiveRadius = r[i] * r[j] / sum;
           g.effectiveMass = massScale * m[i] * m[j] / (m[i] + m[j]);
+          g.film = film;
           const ContactForce f = law.force(g, history[k], step);
           PairContactResult& out = results[k];
           out.force = f.normal * g.normal + f.tangential;
@@ -64,6 +67,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
   std::visit(
       [&](const auto& law) {
         const auto step = law.step(dt);
+        const double film = law.filmThickness();  // the particle's film against a bare wall
 #pragma omp parallel for schedule(static) if (count > kParallelThreshold)
         for (std::ptrdiff_t c = 0; c < count; ++c) {
           const WallCandidate candidate = contacts.candidates()[c];
@@ -76,7 +80,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
           // feature at the previous step (a new feature starts fresh).
           std::array<WallContactPoint, kWallSlots> points;
           std::size_t used = 0;
-          wall.forEachContact(centre, radius, [&](const WallContactPoint& cp) {
+          wall.forEachContact(centre, radius + film, [&](const WallContactPoint& cp) {
             if (used < kWallSlots) points[used++] = cp;  // more than four at once: ignored
           });
           std::array<ContactHistory, kWallSlots> carried;
@@ -92,8 +96,8 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
             slot.history = carried[i];
             ContactGeometry g;
             g.normal = cp.normal;
-            g.overlap = cp.overlap;
-            const double arm = radius - 0.5 * cp.overlap;
+            g.overlap = cp.overlap - film;  // the stone's own overlap with the wall
+            const double arm = radius - 0.5 * g.overlap;
             const Vec3 point = centre - arm * cp.normal;
             g.relativeVelocity = particles.velocity[p] -
                                  arm * particles.angularVelocity[p].cross(cp.normal) -
@@ -101,6 +105,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
             g.sumRadii = 2.0 * radius;  // the wall acts as a mirror particle
             g.effectiveRadius = radius;
             g.effectiveMass = massScale * particles.mass[p];
+            g.film = film;
             const ContactForce f = law.force(g, slot.history, step);
             slot.force = f.normal * cp.normal + f.tangential;
             slot.torque = (-arm * cp.normal).cross(f.tangential);

@@ -42,6 +42,7 @@ class LinearLaw {
   double friction() const { return friction_; }
   // Stiffness a time step must resolve, for a contact of the given radii sum.
   double maxStiffness(double /*sumRadii*/) const { return kn_; }
+  double filmThickness() const { return 0.0; }  // bare particles
 
   // The per-sweep state the kernels hand to force() (see BurgersLaw::step): here just Δt.
   double step(double dt) const { return dt; }

@@ -49,7 +49,8 @@ void Simulation::updateNeighbours() {
   }
 
   std::vector<ParticlePair> pairs;
-  grid_.build(particles.position, particles.radius, pairs);
+  const double particleFilm = filmThickness(scene_.particleLaw);
+  grid_.build(particles.position, particles.radius, pairs, 2.0 * particleFilm);
   if (!scene_.bodies.empty()) {
     // Members of one clump never touch each other: the body is rigid.
     std::erase_if(pairs, [&](const ParticlePair& pair) {
@@ -57,7 +58,9 @@ void Simulation::updateNeighbours() {
     });
   }
   pairs_.adopt(std::move(pairs), particles.size());
-  wallContacts_.adopt(findWallCandidates(particles, scene_.walls, grid_.skin()), particles.size());
+  wallContacts_.adopt(
+      findWallCandidates(particles, scene_.walls, grid_.skin() + filmThickness(scene_.wallLaw)),
+      particles.size());
   wallTravel_ = 0.0;
   wallReach_.assign(scene_.walls.size(), 0.0);
   for (std::size_t w = 0; w < scene_.walls.size(); ++w) {

@@ -35,10 +35,10 @@ void VerletGrid::chooseSizes(const std::vector<double>& radius) {
 }
 
 void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<double>& radius,
-                       std::vector<ParticlePair>& pairs) {
+                       std::vector<ParticlePair>& pairs, double contactReach) {
   chooseSizes(radius);
   const std::size_t n = position.size();
-  const double halfSkin = 0.5 * skin_;
+  const double halfSkin = 0.5 * (skin_ + contactReach);
 
   // Cell ranges of every particle's skin-inflated box.
   std::vector<Eigen::Vector3i> lo(n), hi(n);
@@ -97,7 +97,7 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
               // Keep the pair only in the cell of the lower corner of the boxes' intersection.
               const Eigen::Vector3i corner = lo[a].cwiseMax(lo[b]);
               if (corner.x() != x || corner.y() != y || corner.z() != z) continue;
-              const double reach = radius[a] + radius[b] + skin_;
+              const double reach = radius[a] + radius[b] + contactReach + skin_;
               if ((position[a] - position[b]).squaredNorm() < reach * reach) {
                 local.push_back({static_cast<std::uint32_t>(a), b});
               }

@@ -31,9 +31,11 @@ class VerletGrid {
  public:
   explicit VerletGrid(VerletGridSettings settings = {}) : settings_(settings) {}
 
-  // All pairs whose surfaces are closer than the skin, sorted by (i, j). Remembers the positions.
+  // All pairs whose surfaces are closer than the skin plus `contactReach` (how far beyond the
+  // sum of the radii a contact acts: the two mastic films of CoatedStoneLaw, 0 for bare
+  // particles), sorted by (i, j). Remembers the positions.
   void build(const std::vector<Vec3>& position, const std::vector<double>& radius,
-             std::vector<ParticlePair>& pairs);
+             std::vector<ParticlePair>& pairs, double contactReach = 0.0);
   // The largest displacement of a particle since the last build (m).
   double maxDisplacement(const std::vector<Vec3>& position) const;
   bool needsRebuild(const std::vector<Vec3>& position) const {

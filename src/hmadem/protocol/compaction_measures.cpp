@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace hmadem::protocol {
 
@@ -12,6 +13,31 @@ double wallPower(const Scene& scene) {
     power -= wall.force.dot(wall.velocity) + wall.torque.dot(wall.angularVelocity);
   }
   return power;
+}
+
+ContactOverlaps contactOverlaps(const Simulation& sim) {
+  const Particles& p = sim.scene().particles;
+  const PairContacts& pairs = sim.pairContacts();
+  const double film = 2.0 * filmThickness(sim.scene().particleLaw);
+  ContactOverlaps out;
+  out.maxOverlap_pct = -std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  std::size_t bearing = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const ParticlePair& pair = pairs.pairs()[k];
+    const double radii = p.radius[pair.i] + p.radius[pair.j];
+    const double overlap = radii - (p.position[pair.i] - p.position[pair.j]).norm();
+    if (!(overlap + film > 0.0)) continue;
+    ++out.contacts;
+    sum += std::max(overlap, 0.0) / radii;
+    out.maxOverlap_pct = std::max(out.maxOverlap_pct, 100.0 * overlap / radii);
+    if ((pairs.history()[k].flags & CoatedStoneLaw::kStonesBear) != 0) ++bearing;
+  }
+  if (out.contacts == 0) return ContactOverlaps{};
+  const double n = static_cast<double>(out.contacts);
+  out.meanOverlap_pct = 100.0 * sum / n;
+  out.bearing_pct = 100.0 * static_cast<double>(bearing) / n;
+  return out;
 }
 
 bool preloadServo(Simulation& sim, const control::ServoPlate& servo,

@@ -11,6 +11,16 @@ namespace hmadem::protocol {
 // Power the walls put into the particles (W): a wall feels `force`, so it pushes with −force.
 double wallPower(const Scene& scene);
 
+// How far the stones of the particle pairs in contact (their films touch; for bare laws their
+// surfaces) overlap, as a share of R_a + R_b: what the film and the stone core allow (issue 13).
+struct ContactOverlaps {
+  std::size_t contacts = 0;      // pairs in contact
+  double meanOverlap_pct = 0.0;  // mean of max(δ, 0)/(R_a + R_b), %
+  double maxOverlap_pct = 0.0;   // largest δ/(R_a + R_b), % (negative: every pair has a gap)
+  double bearing_pct = 0.0;      // share of contacts whose stones bear (CoatedStoneLaw), %
+};
+ContactOverlaps contactOverlaps(const Simulation& sim);
+
 struct PreloadSettings {
   double target_Pa = 0.0;   // pressure the servo must reach
   double window_s = 0.0;    // the mean pressure is judged over windows this long (≥ 20 steps)

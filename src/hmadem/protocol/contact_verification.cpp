@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hmadem/contact/burgers_law.hpp"
+#include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/simulation.hpp"
 #include "hmadem/protocol/burgers_load_response.hpp"
@@ -32,6 +33,26 @@ BurgersLaw lawOf(const rheology::BurgersParameters& c) {
   p.Kk_N_per_m = c.kelvinStiffness;
   p.Ck_N_s_per_m = c.kelvinViscosity;
   return BurgersLaw(p);
+}
+
+ContactModel modelOf(const ContactVerificationSettings& s) {
+  if (s.filmThickness_m <= 0.0) return lawOf(s.contact);
+  BurgersLawParameters p;
+  p.scaleWithRadii = false;
+  p.Km_N_per_m = s.contact.maxwellStiffness;
+  p.Cm_N_s_per_m = s.contact.maxwellViscosity;
+  p.Kk_N_per_m = s.contact.kelvinStiffness;
+  p.Ck_N_s_per_m = s.contact.kelvinViscosity;
+  StoneCoreParameters core;
+  core.stiffness_N_per_m = s.coreStiffness_N_per_m;
+  return CoatedStoneLaw(p, {s.filmThickness_m, s.filmResidual_m}, core);
+}
+
+// The relaxation element with the film's dashpot fluidity at a fixed compression u0.
+rheology::BurgersParameters filmRelaxationElement(const ContactVerificationSettings& s) {
+  rheology::BurgersParameters c = s.contact;
+  c.maxwellViscosity /= 1.0 - s.overlap_m / s.allowance_m();
+  return c;
 }
 
 // Slower root of a2 s² + a1 s + 1 = 0 (eq. 2.41): the time scale of the relaxation's tail.
@@ -96,6 +117,25 @@ ContactVerificationSettings resolve(const ContactVerificationRequest& r) {
   }
   s.overlap_m = r.overlap_m.value_or(1e-3 * s.radius_m);
   s.force_N = r.force_N.value_or(km * 1e-3 * s.radius_m);
+  if (r.filmThickness_m) {
+    requirePositive(r.filmThickness_m, "--film-thickness-um");
+    if (sinusoid)
+      throw InputError({"", "--film-thickness-um", std::nullopt, "--test creep or relaxation"},
+                       "the film has no closed form under a sinusoidal force");
+    if (!(r.filmResidual_m >= 0.0 && r.filmResidual_m < *r.filmThickness_m))
+      throw InputError({"", "--film-residual-um", std::nullopt, "0 <= residual < thickness"},
+                       fmt::format("residual {:g} m", r.filmResidual_m));
+    requirePositive(r.coreStiffness_N_per_m, "--core-stiffness");
+    s.filmThickness_m = *r.filmThickness_m;
+    s.filmResidual_m = r.filmResidual_m;
+    s.coreStiffness_N_per_m = r.coreStiffness_N_per_m.value_or(1000.0 * km);
+    if (r.test == VerificationTest::Relaxation && !(s.overlap_m < s.allowance_m()))
+      throw InputError({"", "--overlap", std::nullopt,
+                        fmt::format("< {:g} m, the squeezable film 2(t - t_r)", s.allowance_m())},
+                       "relaxation with the film is verified while the stones do not bear");
+    s.analyticIsBound = r.test == VerificationTest::Creep &&
+                        s.force_N / km + s.force_N / c.kelvinStiffness >= s.allowance_m();
+  }
   if (s.overlap_m >= s.radius_m)
     throw InputError({"", "--overlap", std::nullopt, fmt::format("< {:g} m", s.radius_m)},
                      "overlap larger than the radius");
@@ -103,10 +143,14 @@ ContactVerificationSettings resolve(const ContactVerificationRequest& r) {
   // Quasi-static free sphere (see the header) unless the user gave its mass.
   const double naturalRate = kStiffnessToRate / fastest;
   s.mass_kg = r.mass_kg.value_or(km / (naturalRate * naturalRate));
-  const BurgersLaw law = lawOf(c);
-  s.stabilityLimit_s = law.criticalTimeStep(s.mass_kg, 2.0 * s.radius_m);
-  s.dt_s =
-      r.dt_s.value_or(std::min(0.5 * std::sqrt(s.mass_kg / km), fastest / kStepsPerFastestTime));
+  const ContactModel law = modelOf(s);
+  const double stiffest = maxStiffness(law, 2.0 * s.radius_m);
+  s.stabilityLimit_s =
+      s.filmThickness_m > 0.0
+          ? std::get<CoatedStoneLaw>(law).criticalTimeStep(s.mass_kg, 2.0 * s.radius_m)
+          : std::get<BurgersLaw>(law).criticalTimeStep(s.mass_kg, 2.0 * s.radius_m);
+  s.dt_s = r.dt_s.value_or(
+      std::min(0.5 * std::sqrt(s.mass_kg / stiffest), fastest / kStepsPerFastestTime));
   if (s.dt_s > s.stabilityLimit_s)
     throw InputError({"", "--dt", std::nullopt,
                       fmt::format("<= {:.4g} s, the stability limit of the explicit scheme for a "
@@ -128,6 +172,10 @@ ContactVerificationSettings resolve(const ContactVerificationRequest& r) {
       break;
     case VerificationTest::Creep:
       defaultDuration = std::max(10.0 * tauKelvin, tauMaxwell);
+      // With a film: five saturation times C_m·a/F as well, to see the creep stop.
+      if (s.filmThickness_m > 0.0)
+        defaultDuration =
+            std::max(defaultDuration, 5.0 * c.maxwellViscosity * s.allowance_m() / s.force_N);
       break;
     case VerificationTest::Sinusoid:
       defaultDuration = s.steadyStart_s + 2.0 * period;
@@ -162,17 +210,21 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
   scene.gravity = Vec3::Zero();
   scene.localDamping = 0.0;
   scene.dt = s.dt_s;
-  scene.particleLaw = lawOf(c);
-  scene.wallLaw = lawOf(c);
+  scene.particleLaw = modelOf(s);
+  scene.wallLaw = modelOf(s);
+  const double reach = 2.0 * (s.radius_m + s.filmThickness_m);  // distance of first touch
   Particles& p = scene.particles;
   p.addSphere(Vec3::Zero(), s.radius_m, s.mass_kg / volume);
-  p.addSphere(Vec3(0.0, 0.0, 2.0 * s.radius_m - u0), s.radius_m, s.mass_kg / volume);
+  p.addSphere(Vec3(0.0, 0.0, reach - u0), s.radius_m, s.mass_kg / volume);
   p.flags[0] |= kFixed | kNoRotation;
   p.flags[1] |= kNoRotation;
   if (relaxation) p.flags[1] |= kFixed;
   // Start on the analytic trajectory: the free sphere moves in at the initial overlap rate.
+  const bool film = s.filmThickness_m > 0.0;
+  // The film's dashpot starts at fluidity 1 − u0/a (a = 2(t − t_r)).
+  const double fluidity0 = film ? std::max(0.0, 1.0 - u0 / s.allowance_m()) : 1.0;
   if (s.test == VerificationTest::Creep)
-    p.velocity[1].z() = -s.force_N * (1.0 / c.maxwellViscosity + 1.0 / c.kelvinViscosity);
+    p.velocity[1].z() = -s.force_N * (fluidity0 / c.maxwellViscosity + 1.0 / c.kelvinViscosity);
   if (sinusoid)
     p.velocity[1].z() = -sinusoidOverlapRateAtStart(c, s.preload_N, s.amplitude_N, omega);
 
@@ -192,7 +244,7 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
   for (std::uint64_t n = 0; n <= steps; ++n) {
     const double t = sim.scene().time;
     const Particles& q = sim.scene().particles;
-    const double overlap = 2.0 * s.radius_m - (q.position[1] - q.position[0]).norm();
+    const double overlap = reach - (q.position[1] - q.position[0]).norm();
     if (s.test == VerificationTest::Creep) sim.scene().particles.externalForce[1].z() = -s.force_N;
     if (sinusoid)
       sim.scene().particles.externalForce[1].z() =
@@ -203,10 +255,12 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
     switch (s.test) {
       case VerificationTest::Relaxation:
         simulated = sim.pairContacts().size() ? sim.pairContacts().results()[0].force.norm() : 0.0;
-        analytic = relaxationForce(c, s.overlap_m, t);
+        analytic = relaxationForce(film ? filmRelaxationElement(s) : c, s.overlap_m, t);
         break;
       case VerificationTest::Creep:
-        analytic = creepOverlap(c, s.force_N, t);
+        analytic = !film               ? creepOverlap(c, s.force_N, t)
+                   : s.analyticIsBound ? s.allowance_m() + s.force_N / s.coreStiffness_N_per_m
+                                       : filmCreepCompression(c, s.force_N, s.allowance_m(), t);
         break;
       case VerificationTest::Sinusoid:
         analytic = sinusoidOverlap(c, s.preload_N, s.amplitude_N, omega, t);

@@ -25,7 +25,7 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   reader.finish();                            // every key checked before any work starts
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
-  CompactionOutputs outputs(options, kneadingCurveColumns(), "kneading", definition.seed);
+  CompactionOutputs outputs(options, kneadingCurveColumns(), "kneading", definition);
   RunOutput& output = outputs.output;
   RunOutput& settleOutput = outputs.settle;
   const double area = definition.mold.crossSection_m2();

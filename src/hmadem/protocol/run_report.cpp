@@ -7,6 +7,7 @@
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
 
@@ -60,6 +61,12 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   json["specimen"] = specimenJson(definition.mold, end.height_mm, ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
+  json["film"] = filmJson(definition.film);
+  const ContactOverlaps overlaps = contactOverlaps(sim);
+  json["overlap"] = {{"pair_contacts", overlaps.contacts},
+                     {"mean_pct_of_radii_sum", overlaps.meanOverlap_pct},
+                     {"max_pct_of_radii_sum", overlaps.maxOverlap_pct},
+                     {"stones_bearing_pct", overlaps.bearing_pct}};
   return json;
 }
 
@@ -71,11 +78,12 @@ std::string settleFolder(const std::string& outputDir) {
 
 CompactionOutputs::CompactionOutputs(const RunOptions& options,
                                      std::vector<std::string> curveColumns,
-                                     const std::string& protocol, std::uint64_t seed)
+                                     const std::string& protocol, const SceneDefinition& definition)
     : output(options.outputDir, options.force, std::move(curveColumns)),
       settle(settleFolder(options.outputDir), options.force, {}) {
   output.log().print("hmadem run {} (protocol {}, seed {}, {} threads)", options.scenarioFile,
-                     protocol, seed, omp_get_max_threads());
+                     protocol, definition.seed, omp_get_max_threads());
+  output.log().print("{}", filmLogLine(definition.film));
 }
 
 int reportInstability(const InstabilityError& error, RunOutput& output,

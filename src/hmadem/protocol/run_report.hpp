@@ -41,10 +41,11 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
                                  std::chrono::steady_clock::time_point start,
                                  const nlohmann::json& extra);
 
-// The two output folders of a compaction run (OUT and OUT/settle); writes its first log line.
+// The two output folders of a compaction run (OUT and OUT/settle); writes its first log lines
+// (the run, the contact's film).
 struct CompactionOutputs {
   CompactionOutputs(const RunOptions& options, std::vector<std::string> curveColumns,
-                    const std::string& protocol, std::uint64_t seed);
+                    const std::string& protocol, const SceneDefinition& definition);
   RunOutput output;
   RunOutput settle;
 };

@@ -26,6 +26,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   RunOutput output(options.outputDir, options.force, {});
   output.log().print("hmadem run {} (protocol settle, seed {}, {} threads)", options.scenarioFile,
                      definition.seed, omp_get_max_threads());
+  output.log().print("{}", filmLogLine(definition.film));
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
@@ -70,6 +71,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
+  json["film"] = filmJson(definition.film);
   io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",
                      summary.steps, summary.wall_seconds, units::toMm(result.height_m),

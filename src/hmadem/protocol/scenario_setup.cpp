@@ -6,6 +6,7 @@
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/mix/film_thickness.hpp"
 #include "hmadem/mix/mix_file.hpp"
 #include "hmadem/mix/placement.hpp"
 #include "hmadem/mix/specimen.hpp"
@@ -92,7 +93,8 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
   target.width_m = mold.width_mm * units::mm;
   const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
   const mix::VolumeRatios volume = mix::volumeRatios(mixFile.design);
-  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string()};
+  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string(),
+            mix::binderFilmThickness_um(mixFile.design)};
 
   ParticleDefinition p;
   p.diameters_m = particles.diameters_m;
@@ -143,16 +145,28 @@ BurgersLawParameters readBurgers(io::ScenarioReader& reader, const std::string& 
 
 }  // namespace
 
-void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw) {
+void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw,
+                     const FilmDefaults& film, FilmReport* report) {
   const std::string law = reader.choice("contact.law", {"linear", "burgers"}, "linear");
   if (law == "burgers") {
     const BurgersLawParameters p = readBurgers(reader, "contact.burgers.friction_angle_deg");
     BurgersLawParameters wall = p;
     wall.friction_angle_deg = reader.number("contact.burgers.wall_friction_angle_deg",
                                             Range::closedOpen(0.0, 90.0), p.friction_angle_deg);
+    if (filmRequested(reader)) {
+      CoatedStoneLaws coated = readCoatedStoneLaws(reader, p, wall, film);
+      particleLaw = coated.particle;
+      wallLaw = coated.wall;
+      if (report != nullptr) *report = coated.report;
+      return;
+    }
     particleLaw = BurgersLaw(p);
     wallLaw = BurgersLaw(wall);
     return;
+  }
+  if (reader.has("contact.film")) {
+    throw InputError(reader.context("contact.law", "\"burgers\" with a [contact.film] table"),
+                     "the mastic film belongs to the Burgers law");
   }
   const double friction = reader.number("contact.friction", Range::closed(0.0, 10.0), 0.5);
   const double wallFriction =
@@ -179,9 +193,21 @@ SceneDefinition readSceneDefinition(io::ScenarioReader& reader) {
   d.particles = reader.has("mix.file") ? readMixParticles(reader, d.mold, d.mix)
                                        : readParticles(reader, d.mold);
   d.shape = readShape(reader);
-  readContactLaws(reader, d.particleLaw, d.wallLaw);
+  readContactLaws(reader, d.particleLaw, d.wallLaw, filmDefaults(d.particles, d.mix), &d.film);
   d.engine = readEngine(reader);
   return d;
+}
+
+FilmDefaults filmDefaults(const ParticleDefinition& particles, const MixRatios& mix) {
+  FilmDefaults defaults;
+  if (mix.mixFile.empty() || particles.diameters_m.empty()) return defaults;
+  std::vector<double> radii(particles.diameters_m.size());
+  for (std::size_t p = 0; p < radii.size(); ++p) radii[p] = 0.5 * particles.diameters_m[p];
+  const double shell =
+      mix::masticShellThickness_m(radii, mix.fineToCoarse + mix.binderToCoarse) / units::um;
+  if (shell > 0.0) defaults.shell_um = shell;
+  defaults.binderFilm_um = mix.binderFilm_um;
+  return defaults;
 }
 
 Scene buildScene(const SceneDefinition& definition) {
@@ -207,8 +233,11 @@ Scene buildScene(const SceneDefinition& definition) {
   region.growUpward = true;
   // Clumps are placed as their bounding spheres, then built inside them.
   const ShapePlan shapes = planShapes(definition.shape, radii.size(), definition.seed);
-  const mix::PlacementResult placed =
-      mix::placeSpheres(shapes.placementRadii(radii), region, definition.seed);
+  // Coated particles are placed with their films: the mastic takes its volume from the start.
+  std::vector<double> placement = shapes.placementRadii(radii);
+  const double film = filmThickness(definition.particleLaw);
+  for (double& r : placement) r += film;
+  const mix::PlacementResult placed = mix::placeSpheres(placement, region, definition.seed);
 
   Scene scene;
   scene.particles.reserve(radii.size());

@@ -4,6 +4,7 @@
 // Scene with particles generated without overlap in a tall mold.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "hmadem/core/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
+#include "hmadem/protocol/film_setup.hpp"
 #include "hmadem/protocol/particle_shapes.hpp"
 
 namespace hmadem::protocol {
@@ -50,7 +52,8 @@ struct EngineSettings {
 struct MixRatios {
   double fineToCoarse = 0.0;
   double binderToCoarse = 0.0;
-  std::string mixFile;  // empty without a mix
+  std::string mixFile;                  // empty without a mix
+  std::optional<double> binderFilm_um;  // T_F of the mix (mix/film_thickness.hpp)
 };
 
 struct SceneDefinition {
@@ -61,6 +64,7 @@ struct SceneDefinition {
   ShapeDefinition shape;  // [particles] shape: spheres, or a share of clumps
   ContactModel particleLaw;
   ContactModel wallLaw;
+  FilmReport film;  // [contact.film]: the mastic film of CoatedStoneLaw, if any
   EngineSettings engine;
 };
 
@@ -70,8 +74,13 @@ ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinitio
 // gradation and the eq. 4-1 ratios. The scenario's [mold] sets the specimen's cross-section.
 ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefinition& mold,
                                     MixRatios& ratios);
-// Reads [contact]: the law for particle pairs and for particle–wall contacts.
-void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw);
+// Reads [contact]: the law for particle pairs and for particle–wall contacts. With law = "burgers"
+// and a [contact.film] table the law is CoatedStoneLaw, its film defaults from `film`.
+void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, ContactModel& wallLaw,
+                     const FilmDefaults& film = {}, FilmReport* report = nullptr);
+// The film defaults of a specimen: the mastic shell of its particles (diameters in m) for the
+// eq. 4-1 ratios, and the mix's binder film.
+FilmDefaults filmDefaults(const ParticleDefinition& particles, const MixRatios& mix);
 EngineSettings readEngine(io::ScenarioReader& reader);
 SceneDefinition readSceneDefinition(io::ScenarioReader& reader);
 

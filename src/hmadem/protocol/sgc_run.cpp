@@ -52,7 +52,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
     sgc.servo.maxStrainRate_1_s = quasiStaticStrainRate(sgc, definition, compactionScale);
   }
 
-  CompactionOutputs outputs(options, sgcCurveColumns(), "sgc", definition.seed);
+  CompactionOutputs outputs(options, sgcCurveColumns(), "sgc", definition);
   RunOutput& output = outputs.output;
   RunOutput& settleOutput = outputs.settle;
   output.log().print(

@@ -1,0 +1,80 @@
+#include "hmadem/protocol/film_setup.hpp"
+
+#include <fmt/core.h>
+
+#include "hmadem/core/units.hpp"
+
+namespace hmadem::protocol {
+
+using io::Range;
+
+bool filmRequested(io::ScenarioReader& reader) {
+  if (!reader.has("contact.film")) return false;
+  return reader.boolean("contact.film.enabled", true);
+}
+
+CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLawParameters& mastic,
+                                    const BurgersLawParameters& wallMastic,
+                                    const FilmDefaults& defaults) {
+  FilmReport report;
+  report.enabled = true;
+  if (reader.has("contact.film.thickness_um") || !defaults.shell_um) {
+    if (!reader.has("contact.film.thickness_um")) {
+      throw InputError(reader.context("contact.film.thickness_um", "> 0 µm"),
+                       "the film needs a thickness: give thickness_um, or a [mix] file to compute "
+                       "it from (mastic volume over the coarse aggregate's surface)");
+    }
+    report.thickness_um = reader.number("contact.film.thickness_um", Range::positive());
+    report.thicknessSource = "scenario";
+  } else {
+    report.thickness_um = *defaults.shell_um;
+    report.thicknessSource =
+        "mix: mastic shell (fine aggregate + effective binder over the coarse surface)";
+  }
+  const double residualDefault = defaults.binderFilm_um.value_or(0.0);
+  report.residual_um = reader.number("contact.film.residual_um",
+                                     Range::closedOpen(0.0, report.thickness_um), residualDefault);
+  report.residualSource = reader.has("contact.film.residual_um") ? "scenario"
+                          : defaults.binderFilm_um
+                              ? "mix: binder film thickness (surface-area method)"
+                              : "none (no mix gradation to 0.075 mm)";
+
+  StoneCoreParameters core;
+  core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",
+                                         Range::closed(1e-3, 1e3), core.youngsModulus_GPa);
+  core.poisson = reader.number("contact.core.poisson", Range::open(-1.0, 0.5), core.poisson);
+  core.friction_angle_deg = reader.number("contact.core.friction_angle_deg",
+                                          Range::closedOpen(0.0, 90.0), core.friction_angle_deg);
+  StoneCoreParameters wallCore = core;
+  wallCore.friction_angle_deg =
+      reader.number("contact.core.wall_friction_angle_deg", Range::closedOpen(0.0, 90.0),
+                    wallMastic.friction_angle_deg);
+  report.coreModulus_GPa = core.youngsModulus_GPa;
+  report.coreFrictionAngle_deg = core.friction_angle_deg;
+
+  const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um};
+  return {CoatedStoneLaw(mastic, film, core), CoatedStoneLaw(wallMastic, film, wallCore), report};
+}
+
+nlohmann::json filmJson(const FilmReport& film) {
+  if (!film.enabled) return {{"enabled", false}};
+  return {{"enabled", true},
+          {"thickness_um", film.thickness_um},
+          {"thickness_source", film.thicknessSource},
+          {"residual_um", film.residual_um},
+          {"residual_source", film.residualSource},
+          {"core_youngs_modulus_GPa", film.coreModulus_GPa},
+          {"core_friction_angle_deg", film.coreFrictionAngle_deg}};
+}
+
+std::string filmLogLine(const FilmReport& film) {
+  if (!film.enabled)
+    return "contact: no mastic film (the Burgers law acts from the spheres' surfaces)";
+  return fmt::format(
+      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}); stone core "
+      "E = {:g} GPa, friction {:.2f}°",
+      film.thickness_um, film.thicknessSource, film.residual_um, film.residualSource,
+      film.coreModulus_GPa, film.coreFrictionAngle_deg);
+}
+
+}  // namespace hmadem::protocol

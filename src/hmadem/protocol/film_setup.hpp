@@ -1,0 +1,48 @@
+#pragma once
+// [contact.film] and [contact.core]: the mastic film around each stone and the stone-on-stone
+// contact of CoatedStoneLaw (contact/coated_stone_law.hpp), with the defaults taken from the mix.
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hmadem/contact/coated_stone_law.hpp"
+#include "hmadem/io/scenario_reader.hpp"
+
+namespace hmadem::protocol {
+
+// What the mix says about the film, before the scenario's keys: the mastic shell of the specimen's
+// particles and the mix's binder film (mix/film_thickness.hpp); unset without a mix.
+struct FilmDefaults {
+  std::optional<double> shell_um;       // mastic volume over the coarse surface (shell equation)
+  std::optional<double> binderFilm_um;  // T_F by the surface-area method
+};
+
+// The film as the run uses it, for log.txt and summary.json.
+struct FilmReport {
+  bool enabled = false;
+  double thickness_um = 0.0, residual_um = 0.0;
+  std::string thicknessSource, residualSource;  // "scenario" or how the mix gave it
+  double coreModulus_GPa = 0.0, coreFrictionAngle_deg = 0.0;
+};
+
+// Whether the scenario asks for the film: a [contact.film] table with `enabled` not false.
+bool filmRequested(io::ScenarioReader& reader);
+
+// The particle and wall laws with the film, for the Burgers mastic `mastic` (particles) and
+// `wallMastic` (walls, its own friction). Throws InputError naming the key when the film has no
+// thickness (no mix and no `thickness_um`) or a value is out of range.
+struct CoatedStoneLaws {
+  CoatedStoneLaw particle, wall;
+  FilmReport report;
+};
+CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLawParameters& mastic,
+                                    const BurgersLawParameters& wallMastic,
+                                    const FilmDefaults& defaults);
+
+nlohmann::json filmJson(const FilmReport& film);
+std::string filmLogLine(const FilmReport& film);
+
+}  // namespace hmadem::protocol

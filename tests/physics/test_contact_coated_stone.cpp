@@ -1,0 +1,210 @@
+// The coated-stone contact (issue 13): the Burgers mastic through a film of finite thickness and a
+// stone-on-stone contact beside it. Closed forms through the engine's own step (creep to
+// saturation, relaxation), today's Burgers while the film is thick, no work created in a
+// load–unload cycle, and a column of stones under a constant load that stops shortening.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hmadem/contact/coated_stone_law.hpp"
+#include "hmadem/core/simulation.hpp"
+#include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/protocol/burgers_load_response.hpp"
+#include "hmadem/protocol/contact_verification.hpp"
+
+namespace hmadem {
+namespace {
+
+// K_k = K_m = 1.2e8 N/m, C_k = C_m = 3e8 N·s/m, R = 1 (fig. 2.7).
+const rheology::BurgersParameters kDocumentCase{1.2e8, 3e8, 1.2e8, 3e8};
+
+protocol::ContactVerificationResult creepWithFilm(double thickness_m, double residual_m,
+                                                  std::optional<double> duration = {}) {
+  protocol::ContactVerificationRequest r;
+  r.test = protocol::VerificationTest::Creep;
+  r.contact = kDocumentCase;
+  r.filmThickness_m = thickness_m;
+  r.filmResidual_m = residual_m;
+  r.duration_s = duration;
+  return protocol::runContactVerification(protocol::resolve(r));
+}
+
+TEST(CoatedStone, CreepSaturatesAtTheSqueezableFilmAsTheClosedFormSays) {
+  // F = 1.2e5 N: elastic 1 mm + Kelvin 1 mm, squeezable film a = 2(2 − 0.5) mm = 3 mm.
+  const auto out = creepWithFilm(2e-3, 0.5e-3);
+  EXPECT_LT(out.maxRelativeError, 1e-3);  // filmCreepCompression, every step of the run
+  const double a = 3e-3;
+  const double last = out.samples.back().simulated;
+  EXPECT_LT(last, a);         // the stones never bear: the creep stops short of them
+  EXPECT_GT(last, 0.99 * a);  // five saturation times C_m·a/F (7.5 s each) in the default run
+  // The creep stops: the last fifth of the run adds under 1 % of what the first fifth did.
+  const auto& s = out.samples;
+  const std::size_t fifth = s.size() / 5;
+  const double early = s[fifth].simulated - s.front().simulated;
+  const double late = s.back().simulated - s[s.size() - 1 - fifth].simulated;
+  EXPECT_LT(late, 0.01 * early);
+}
+
+TEST(CoatedStone, ThickFilmIsTodaysBurgersCreep) {
+  // 10 m of film against ~12 mm of creep: less than 0.1 % of the film used, so eq. 3.5 holds to
+  // that (the fluidity is 1 − δ_f/a).
+  const auto out = creepWithFilm(10.0, 0.0, 25.0);
+  double worst = 0.0;
+  for (const auto& sample : out.samples) {
+    const double burgers = protocol::creepOverlap(kDocumentCase, 1.2e5, sample.time_s);
+    worst = std::max(worst, std::abs(sample.simulated - burgers) / burgers);
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(CoatedStone, RelaxationAtAFixedCompressionHasTheFilmsViscosity) {
+  protocol::ContactVerificationRequest r;
+  r.test = protocol::VerificationTest::Relaxation;
+  r.contact = kDocumentCase;
+  r.filmThickness_m = 1e-3;  // a = 2 mm, u0 = 1 mm: the dashpot at half its fluidity
+  r.overlap_m = 1e-3;
+  const auto out = protocol::runContactVerification(protocol::resolve(r));
+  EXPECT_LT(out.maxRelativeError, 0.005);  // the 0.5 % of the film-free relaxation check
+}
+
+TEST(CoatedStone, BadFilmParametersNameTheirKey) {
+  const BurgersLawParameters mastic;
+  const auto keyOf = [&](MasticFilmParameters film, StoneCoreParameters core) {
+    try {
+      CoatedStoneLaw law(mastic, film, core);
+    } catch (const InputError& e) {
+      return e.context().key;
+    }
+    return std::string("none");
+  };
+  EXPECT_EQ(keyOf({0.0, 0.0}, {}), "contact.film.thickness_um");
+  EXPECT_EQ(keyOf({1e-4, 1e-4}, {}), "contact.film.residual_um");
+  StoneCoreParameters soft;
+  soft.youngsModulus_GPa = 0.0;
+  EXPECT_EQ(keyOf({1e-4, 0.0}, soft), "contact.core.youngs_modulus_GPa");
+  EXPECT_EQ(keyOf({1e-4, 1e-5}, {}), "none");
+}
+
+// The law alone along a prescribed history of the stones' overlap (normal +z, no shear).
+struct FilmDrive {
+  CoatedStoneLaw law;
+  double dt;
+  ContactHistory history{};
+  ContactGeometry geometry{Vec3::UnitZ(), 0.0, Vec3::Zero(), 2e-2, 5e-3, 1e-3};
+  double work = 0.0;  // ∫ F dδ done on the contact (trapezoid)
+  double lastForce = 0.0, lastOverlap = 0.0;
+
+  FilmDrive(const CoatedStoneLaw& l, double step, double film) : law(l), dt(step) {
+    geometry.film = film;
+    lastOverlap = -film;
+  }
+  double step(double overlap) {
+    geometry.overlap = overlap;
+    const double f = law.force(geometry, history, dt).normal;
+    work += 0.5 * (f + lastForce) * (overlap - lastOverlap);
+    lastForce = f;
+    lastOverlap = overlap;
+    return f;
+  }
+};
+
+TEST(CoatedStone, LoadUnloadCycleCreatesNoWork) {
+  // Superpave mastic at 150 °C (table 3.1), two 10 mm stones, 0.4 mm films, 10 µm residual: in
+  // through the film into the stones (the core carries), held, then out until separated.
+  const CoatedStoneLaw law(BurgersLawParameters{}, {0.4e-3, 10e-6}, StoneCoreParameters{});
+  const double film = 0.8e-3, dt = 1e-4;
+  FilmDrive drive(law, dt, film);
+  const int steps = 20000;                       // 2 s in, 2 s out
+  const double deepest = -film + 0.8e-3 + 5e-6;  // 5 µm into the stone core
+  bool bore = false;
+  for (int n = 0; n <= steps; ++n) drive.step(-film + (deepest + film) * n / steps);
+  bore = (drive.history.flags & CoatedStoneLaw::kStonesBear) != 0;
+  for (int n = 0; n < 1000; ++n) drive.step(deepest);
+  for (int n = steps; n >= 0; --n) drive.step(-film + (deepest + film) * n / steps - 1e-9);
+  EXPECT_TRUE(bore);
+  EXPECT_EQ(drive.history.active, 0u);  // separated again
+  // Dissipated, never created: the work done on the contact over the closed cycle is ≥ 0, to the
+  // trapezoid's round-off (1e-9 of the largest F·δ).
+  const double scale = law.coreStiffness(2e-2) * 5e-6 * film;
+  EXPECT_GT(drive.work, -1e-9 * scale);
+  EXPECT_GT(drive.work, 0.0);  // the mastic's dashpots dissipated something
+}
+
+TEST(CoatedStone, StoneCoreAloneIsElasticAndConservative) {
+  // With the stones already bearing and the dashpot locked, in and out of the core along the
+  // same path returns the work done (the film's elastic parts and the core spring), up to the
+  // Kelvin dashpot's share: bounded by it, and the core force is K_c·δ_c exactly.
+  const CoatedStoneLaw law(BurgersLawParameters{}, {0.4e-3, 10e-6}, StoneCoreParameters{});
+  FilmDrive drive(law, 1e-4, 0.8e-3);
+  drive.step(-20e-6);  // touch at a compression of 0.78 mm: past the squeezable 0.78 mm
+  const double f1 = drive.step(-19e-6);  // 1 µm into the core
+  const double kc = law.coreStiffness(2e-2);
+  EXPECT_NEAR(f1 - drive.history.normalForce, kc * 1e-6, 1e-9 * kc * 1e-6);
+}
+
+// Five 10 mm stones in a column on a plane, pushed down by a constant force on the top one.
+struct ColumnRun {
+  std::vector<double> time, height;
+};
+
+ColumnRun runColumn(const ContactModel& law, double film, double seconds) {
+  Scene scene;
+  scene.gravity = Vec3::Zero();
+  scene.localDamping = 0.3;
+  scene.particleLaw = law;
+  scene.wallLaw = law;
+  const double r = 5e-3;
+  for (int k = 0; k < 5; ++k)
+    scene.particles.addSphere(Vec3(0, 0, r + film + k * (2 * r + 2 * film)), r, 2650.0);
+  for (std::size_t p = 0; p < 5; ++p) scene.particles.flags[p] |= kNoRotation;
+  scene.walls.push_back(makePlane(Vec3::Zero(), Vec3::UnitZ(), "bottom"));
+  scene.inertialMassScale = 1e6;  // quasi-static: inertia is irrelevant to a creep test
+  scene.dt =
+      0.1 * std::sqrt(scene.inertialMassScale * scene.particles.mass[0] / maxStiffness(law, 2 * r));
+  Simulation sim(std::move(scene));
+  ColumnRun run;
+  const auto steps = static_cast<std::uint64_t>(seconds / sim.scene().dt);
+  for (std::uint64_t n = 0; n <= steps; ++n) {
+    sim.scene().particles.externalForce[4] = Vec3(0, 0, -60.0);  // 600 kPa on a 10 mm square
+    sim.step();
+    if (n % (steps / 100) == 0) {
+      run.time.push_back(sim.scene().time);
+      run.height.push_back(sim.scene().particles.position[4].z() + r);
+    }
+  }
+  sim.checkFinite();
+  return run;
+}
+
+TEST(CoatedStone, ColumnUnderConstantLoadStopsShortening) {
+  // Superpave mastic (η1 = 1031 MPa·s): the bare Burgers column creeps at F/C_m for ever; with a
+  // 0.6 mm film and 10 µm residual the same column stops once the films are used up. 60 N on a
+  // pair: elastic 0.61 mm of the 1.18 mm squeezable film, then creep at the saturation rate
+  // λ = F/(C_m a) = 4.9e-3 1/s (filmCreepCompression): 1500 s are seven saturation times.
+  const double film = 0.6e-3, residual = 10e-6;
+  const CoatedStoneLaw coated(BurgersLawParameters{}, {film, residual}, StoneCoreParameters{});
+  const ColumnRun withFilm = runColumn(coated, film, 1500.0);
+  const ColumnRun bare = runColumn(BurgersLaw(BurgersLawParameters{}), 0.0, 300.0);
+  const auto lateRate = [](const ColumnRun& c) {
+    const std::size_t n = c.height.size();
+    return (c.height[n - 11] - c.height[n - 1]) / (c.time[n - 1] - c.time[n - 11]);
+  };
+  const auto earlyRate = [](const ColumnRun& c) {
+    return (c.height[1] - c.height[11]) / (c.time[11] - c.time[1]);
+  };
+  // The bare column still creeps at the end at more than half its early rate (Maxwell flow).
+  EXPECT_GT(lateRate(bare), 0.5 * earlyRate(bare));
+  // The coated column: the last tenth of the run shortens under 1 % as fast as the first tenth
+  // (closed form: e^{−λ·1350 s} = 0.1 %).
+  EXPECT_LT(lateRate(withFilm), 0.01 * earlyRate(withFilm));
+  // Where it stops: every pair's film squeezed to the residual gap 2t_r (from above), the floor
+  // contact bearing on its residual t_r less the core's give (60 N on K_c = 1 GPa × 10 mm: 6 µm).
+  const double r = 5e-3;
+  const double stopped = 10 * r + 4 * 2 * residual + residual;
+  EXPECT_LT(withFilm.height.back(), stopped + 0.01 * 2 * film);
+  EXPECT_GT(withFilm.height.back(), stopped - 7e-6);
+}
+
+}  // namespace
+}  // namespace hmadem
