@@ -2,7 +2,8 @@
 // by R_a + R_b) beside the linear spring–dashpot law, on the same 100,000 touching contacts with
 // carried history (issue 3 item 5: a Burgers contact may cost at most 1.5× a linear one). Only the
 // law is timed — narrow phase, gathering and integration are common to both and sit in the
-// dense-cylinder benchmark.
+// dense-cylinder benchmark. CoatedStoneLawCost (issue 13: at most 1.3× the Burgers law): the same
+// contacts through a 12 µm binder film on each stone, a quarter of them with the stones bearing.
 //   build/release/bench/bench_contact_laws
 
 #include <benchmark/benchmark.h>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "hmadem/contact/burgers_law.hpp"
+#include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/contact/linear_law.hpp"
 
 namespace {
@@ -38,8 +40,12 @@ std::vector<ContactGeometry> contacts() {
 }
 
 template <class Law>
-void lawCost(benchmark::State& state, const Law& law) {
+void lawCost(benchmark::State& state, const Law& law, double film = 0.0) {
   std::vector<ContactGeometry> g = contacts();
+  for (ContactGeometry& c : g) {  // stones 7.5 µm apart to 2.5 µm into each other
+    c.film = film;
+    if (film > 0.0) c.overlap -= 2.0 * 5e-6;
+  }
   std::vector<ContactHistory> h(kContacts);
   std::vector<ContactForce> f(kContacts);
   for (std::size_t k = 0; k < kContacts; ++k) f[k] = law.force(g[k], h[k], kDt);  // not new
@@ -66,8 +72,14 @@ void BurgersLawCost(benchmark::State& state) {
   lawCost(state, BurgersLaw(BurgersLawParameters{}));
 }
 
+void CoatedStoneLawCost(benchmark::State& state) {
+  const double t = 12e-6;
+  lawCost(state, CoatedStoneLaw(BurgersLawParameters{}, {t, 0.0}, StoneCoreParameters{}), 2.0 * t);
+}
+
 BENCHMARK(LinearLawCost)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BurgersLawCost)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(CoatedStoneLawCost)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

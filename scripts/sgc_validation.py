@@ -33,14 +33,15 @@ MIX_FILES = {"superpave": "superpave-19.toml", "sma": "sma-19.toml"}
 def case(name, group, mix="superpave", cutoff=4.75, diameter=100.0, height=50.0, angle=1.25,
          kinematics="real", temperature=150, gyrations=50, inertial=5e-3, seed=2,
          snapshots=None, safety=0.2, settle_scale=25.0, scale_from=None, same_as=None,
-         film=True, core_GPa=None, speed=30.0, residual_um=None):
+         film=True, core_GPa=None, speed=30.0, residual_um=None, thickness_um=None):
     """film: the mastic film of the coated-stone contact ([contact.film], defaults from the mix);
     False is the bare Burgers law of the first version (the unlimited creep)."""
     return dict(name=name, group=group, mix=mix, cutoff=cutoff, diameter=diameter, height=height,
                 angle=angle, kinematics=kinematics, temperature=temperature, gyrations=gyrations,
                 inertial=inertial, seed=seed, snapshots=snapshots or [0, 8, gyrations],
                 safety=safety, settle_scale=settle_scale, scale_from=scale_from, same_as=same_as,
-                film=film, core_GPa=core_GPa, speed=speed, residual_um=residual_um)
+                film=film, core_GPa=core_GPa, speed=speed, residual_um=residual_um,
+                thickness_um=thickness_um)
 
 
 # The small specimen: 100 mm mold, 50 mm at 4 % air voids, Superpave 19 cut at 4.75 mm (about 740
@@ -76,8 +77,19 @@ CASES = [
          snapshots=[0, 8, 50, 100, 160, 208]),
     # The mastic film (issue 13): the stone core's stiffness until the result stops moving, and
     # the gyration speed (the air voids should follow gyrations, not seconds).
-    *[case(f"core-{e:g}", "core", core_GPa=e) for e in (0.1, 0.3, 1.0)],
-    *[case(f"speed-{v:g}", "speed", speed=v, gyrations=100) for v in (30.0, 60.0)],
+    *[case(f"core-{e:g}", "core", core_GPa=e, gyrations=20, thickness_um=12.34, residual_um=0.0)
+      for e in (0.1, 0.3, 1.0)],
+    *[case(f"speed-{v:g}", "speed", speed=v, gyrations=100, core_GPa=0.3, thickness_um=12.34,
+           residual_um=0.0) for v in (30.0, 60.0)],
+    # Table 4.1 again with the film (binder film from the mix, the stone core of the core study).
+    # The binder films are the mixes' own (surface-area method, what thickness_from = "binder-film"
+    # computes: 12.34 µm Superpave, 9.49 µm SMA), written out so the runs do not depend on a build.
+    case("table41-film-superpave", "table41-film", mix="superpave", cutoff=2.36, gyrations=208,
+         inertial=1e-2, core_GPa=0.3, thickness_um=12.34, residual_um=0.0,
+         snapshots=[0, 8, 50, 100, 160, 208]),
+    case("table41-film-sma", "table41-film", mix="sma", cutoff=2.36, gyrations=208,
+         inertial=1e-2, core_GPa=0.3, thickness_um=9.49, residual_um=0.0,
+         snapshots=[0, 8, 50, 100, 160, 208]),
     case("smoke", "smoke", gyrations=10),
 ]
 
@@ -112,6 +124,8 @@ def write_inputs(c, inputs, study_dir):
     film_lines = ""
     if c["film"]:
         film_lines = "[contact.film]\n"
+        if c["thickness_um"] is not None:
+            film_lines += f"thickness_um = {c['thickness_um']}\n"
         if c["residual_um"] is not None:
             film_lines += f"residual_um = {c['residual_um']}\n"
         if c["core_GPa"] is not None:

@@ -29,6 +29,10 @@ base = base.replace("gyrations = 12", "gyrations = 3").replace("n_ini = 2", "n_i
 base = base.replace("n_des = 8", "n_des = 2").replace("n_max = 12", "n_max = 3")
 base = base.replace("snapshot_gyrations = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]", "snapshot_gyrations = [0, 1, 2, 3]")
 base = base.replace("max_time_s = 1.0", "max_time_s = 0.3")
+# The study's mechanics, not the contact physics (tests/cli/run_sgc_film.py has the film): the
+# bare Burgers law, whose time step is 7x longer, keeps this test short.
+base = base.replace("[contact.film]\n", "[contact.film]\nenabled = false\n")
+assert "enabled = false" in base
 with open("base.toml", "w") as f:
     f.write(base)
 

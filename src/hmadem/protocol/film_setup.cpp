@@ -18,26 +18,41 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
                                     const FilmDefaults& defaults) {
   FilmReport report;
   report.enabled = true;
-  if (reader.has("contact.film.thickness_um") || !defaults.shell_um) {
-    if (!reader.has("contact.film.thickness_um")) {
-      throw InputError(reader.context("contact.film.thickness_um", "> 0 µm"),
-                       "the film needs a thickness: give thickness_um, or a [mix] file to compute "
-                       "it from (mastic volume over the coarse aggregate's surface)");
-    }
+  // The film's thickness: given, or from the mix by one of the two standard estimates
+  // (docs/validation/sgc.md, "The mastic film", says why the binder film is the default).
+  const std::string from =
+      reader.choice("contact.film.thickness_from", {"binder-film", "mastic-shell"}, "binder-film");
+  const bool shell = from == "mastic-shell";
+  const std::optional<double> computed = shell ? defaults.shell_um : defaults.binderFilm_um;
+  if (reader.has("contact.film.thickness_um")) {
     report.thickness_um = reader.number("contact.film.thickness_um", Range::positive());
     report.thicknessSource = "scenario";
-  } else {
-    report.thickness_um = *defaults.shell_um;
+  } else if (computed) {
+    report.thickness_um = *computed;
     report.thicknessSource =
-        "mix: mastic shell (fine aggregate + effective binder over the coarse surface)";
+        shell ? "mix: mastic shell, fine aggregate + effective binder over the coarse surface"
+              : "mix: binder film thickness, surface-area method";
+  } else {
+    throw InputError(reader.context("contact.film.thickness_um", "> 0 µm"),
+                     fmt::format("the film needs a thickness: give thickness_um, or a [mix] file "
+                                 "{}to compute it from ({})",
+                                 shell ? "" : "with sieves down to 0.075 mm ", from));
   }
-  const double residualDefault = defaults.binderFilm_um.value_or(0.0);
+  // The residual: with a mastic shell, the binder film stays between the stones; a binder film
+  // itself is squeezed out to the stones' contact.
+  const double residualDefault = shell ? defaults.binderFilm_um.value_or(0.0) : 0.0;
+  if (!reader.has("contact.film.residual_um") && !(residualDefault < report.thickness_um)) {
+    throw InputError(reader.context("contact.film.thickness_um", "> the residual film"),
+                     fmt::format("film {:g} µm is thinner than the mix's binder film {:g} µm: "
+                                 "give residual_um as well",
+                                 report.thickness_um, residualDefault));
+  }
   report.residual_um = reader.number("contact.film.residual_um",
                                      Range::closedOpen(0.0, report.thickness_um), residualDefault);
   report.residualSource = reader.has("contact.film.residual_um") ? "scenario"
-                          : defaults.binderFilm_um
-                              ? "mix: binder film thickness (surface-area method)"
-                              : "none (no mix gradation to 0.075 mm)";
+                          : shell && defaults.binderFilm_um
+                              ? "mix: binder film thickness, surface-area method"
+                              : "none: the stones bear once the film is squeezed out";
 
   StoneCoreParameters core;
   core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",

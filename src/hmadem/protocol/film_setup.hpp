@@ -15,6 +15,7 @@ namespace hmadem::protocol {
 
 // What the mix says about the film, before the scenario's keys: the mastic shell of the specimen's
 // particles and the mix's binder film (mix/film_thickness.hpp); unset without a mix.
+// `[contact.film] thickness_from` picks one ("binder-film", the default, or "mastic-shell").
 struct FilmDefaults {
   std::optional<double> shell_um;       // mastic volume over the coarse surface (shell equation)
   std::optional<double> binderFilm_um;  // T_F by the surface-area method

@@ -1,0 +1,104 @@
+"""`hmadem run` of a small gyratory compaction with the mastic film (issue 13): a 100 mm mold with
+the Superpave 19 mix cut at 9.5 mm (about 150 particles), the coated-stone contact with its
+defaults from the mix, 2 gyrations. Checks that the film's thickness is the mix's binder film
+(surface-area method, recomputed here from the mix file), that log.txt and summary.json say so,
+that the stones overlap no more than the stone core's elastic give allows, and that bad film
+values exit with code 2 before any work."""
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from cli_support import Checks, run_command, write  # noqa: E402
+
+hmadem, source = sys.argv[1], sys.argv[2]
+check = Checks("run_sgc_film")
+
+with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
+    mix = f.read()
+mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 9.5")
+mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 50.0")
+write("mix.toml", mix)
+
+# The binder film of the mix by the surface-area method (../shared/reference/film-thickness.md):
+# no G_mm in the file, so no absorption and P_be = P_b.
+sieves = [float(x) for x in re.search(r"sieves_mm\s*=\s*\[([^\]]*)\]", mix).group(1).split(",")]
+passing = [float(x) for x in re.search(r"passing_pct\s*=\s*\[([^\]]*)\]", mix).group(1).split(",")]
+pb = float(re.search(r"binder_content_pct\s*=\s*([0-9.]+)", mix).group(1))
+factors = {4.75: 0.41, 2.36: 0.82, 1.18: 1.64, 0.6: 2.87, 0.3: 6.14, 0.15: 12.29, 0.075: 32.77}
+area = 0.41 + sum(factors[s] * p / 100.0 for s, p in zip(sieves, passing) if s in factors)
+check(all(s in sieves for s in factors), "the example mix has every surface-area sieve")
+binder_film_um = 1000.0 * pb / ((100.0 - pb) * 1.03 * area)
+
+SCENARIO = """
+[scenario]
+protocol = "sgc"
+seed = 3
+[mold]
+diameter_mm = 100.0
+height_mm = 140.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "burgers"
+[contact.film]
+{film}
+[settle]
+max_time_s = 0.4
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+mass_scale = 25.0
+[sgc]
+gyrations = 2
+n_ini = 1
+n_des = 2
+n_max = 2
+target_inertial_number = 2e-2
+snapshot_gyrations = [0, 2]
+"""
+
+scenario = write("sgc.toml", SCENARIO.format(film=""))
+subprocess.run(["rm", "-rf", "out"])
+r = run_command(hmadem, "run", scenario, "-o", "out", "--threads", "2")
+check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
+summary = json.load(open("out/summary.json")) if os.path.isfile("out/summary.json") else {}
+film = summary.get("film", {})
+check(film.get("enabled") is True, f"summary.json film.enabled ({film})")
+check(math.isclose(film.get("thickness_um", 0.0), binder_film_um, rel_tol=1e-9),
+      f"film thickness {film.get('thickness_um')} µm is the mix's binder film {binder_film_um:.6g}")
+check("binder film" in film.get("thickness_source", ""), f"thickness source ({film})")
+check(film.get("residual_um") == 0.0, f"no residual film under a binder film ({film})")
+check(film.get("core_youngs_modulus_GPa") == 1.0, f"default stone core 1 GPa ({film})")
+log = open("out/log.txt").read() if os.path.isfile("out/log.txt") else ""
+check("contact: mastic film" in log, "log.txt names the film")
+overlap = summary.get("overlap", {})
+for key in ("pair_contacts", "mean_pct_of_radii_sum", "max_pct_of_radii_sum", "stones_bearing_pct"):
+    check(key in overlap, f"summary.json overlap.{key}")
+# 600 kPa on 9.5–25 mm stones: contact forces of tens of newtons against K_c = 1 GPa × D, a few
+# micrometres; 1 % of R_a + R_b is far above that and far below the unlimited creep's 6–8 %.
+check(overlap.get("pair_contacts", 0) > 0, f"the specimen has contacts ({overlap})")
+check(overlap.get("max_pct_of_radii_sum", 100.0) < 1.0, f"stones overlap < 1 % of R_a + R_b ({overlap})")
+
+
+def expect2(film_lines, what, key):
+    path = write("bad.toml", SCENARIO.format(film=film_lines))
+    subprocess.run(["rm", "-rf", "bad"])
+    r = run_command(hmadem, "run", path, "-o", "bad")
+    check(r.returncode == 2, f"{what}: exit 2 (got {r.returncode})")
+    check(key in r.stderr, f"{what}: the message names {key} ({r.stderr.strip()[:300]})")
+    check(not os.path.exists("bad/curve.csv"), f"{what}: nothing written")
+
+
+expect2("thickness_um = 10.0\nresidual_um = 10.0", "residual as thick as the film",
+        "contact.film.residual_um")
+expect2("thickness_um = -1.0", "negative film", "contact.film.thickness_um")
+expect2('thickness_from = "mastic-shel"', "a typo in thickness_from", "mastic-shell")
+expect2("[contact.core]\nyoungs_modulus_GPa = 0.0", "a core without stiffness",
+        "contact.core.youngs_modulus_GPa")
+linear = SCENARIO.format(film="").replace('law = "burgers"', 'law = "linear"')
+r = run_command(hmadem, "run", write("linear.toml", linear), "-o", "bad-linear")
+check(r.returncode == 2 and "contact.law" in r.stderr, f"film with the linear law: exit 2 ({r.stderr[:200]})")
+check.finish()
