@@ -12,6 +12,7 @@ OUT/curves.csv (every curve row of every case), which scripts/plot_sgc_validatio
 import argparse
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -199,6 +200,27 @@ def run_case(c, args):
     return c["name"], f"exit {code}"
 
 
+def levelling_off(curve):
+    """How a compaction curve levels off (issue 13): the fall of air voids over gyrations 0..N/2
+    against N/2..N at the last gyration N reached, and the slope of %G_mm against log10 N (points
+    per decade, least squares over 1 <= N)."""
+    n = [float(r["cycle"]) for r in curve]
+    gmm = [float(r["gmm_pct"]) for r in curve]
+    last = n[-1]
+    half = min(range(len(n)), key=lambda k: abs(n[k] - last / 2))
+    first_half, second_half = gmm[half] - gmm[0], gmm[-1] - gmm[half]
+    xs = [math.log10(x) for x in n if x >= 1]
+    ys = [g for x, g in zip(n, gmm) if x >= 1]
+    slope = None
+    if len(xs) >= 2:
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        sxx = sum((x - mx) ** 2 for x in xs)
+        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else None
+    return {"gmm_rise_first_half": first_half, "gmm_rise_second_half": second_half,
+            "halves_ratio": first_half / second_half if second_half > 0 else None,
+            "gmm_slope_per_decade": slope}
+
+
 def collect(cases, out, partial=False):
     """Rows of finished cases; with `partial`, also the curve so far of a case still running or
     stopped (its summary values are then empty and `status` says so)."""
@@ -217,6 +239,7 @@ def collect(cases, out, partial=False):
             curves.append({"case": c["name"], **r})
         first, last = curve[0], curve[-1]
         at50 = next((r for r in curve if int(float(r["cycle"])) == 50), last)
+        levelling = levelling_off(curve)
         rows.append({
             "case": c["name"], "group": c["group"], "mix": c["mix"], "cutoff_mm": c["cutoff"],
             "angle_deg": c["angle"], "kinematics": c["kinematics"],
@@ -238,6 +261,9 @@ def collect(cases, out, partial=False):
             "residual_um": s.get("film", {}).get("residual_um"),
             "core_GPa": s.get("film", {}).get("core_youngs_modulus_GPa"),
             "speed_rpm": c["speed"],
+            **levelling,
+            "overlap_mean_pct": s.get("overlap", {}).get("mean_pct_of_radii_sum"),
+            "overlap_max_pct": s.get("overlap", {}).get("max_pct_of_radii_sum"),
         })
     for name, table in (("results.csv", rows), ("curves.csv", curves)):
         if not table:

@@ -1,72 +1,19 @@
 // The coated-stone contact (issue 13): the Burgers mastic through a film of finite thickness and a
-// stone-on-stone contact beside it. Closed forms through the engine's own step (creep to
-// saturation, relaxation), today's Burgers while the film is thick, no work created in a
-// load–unload cycle, and a column of stones under a constant load that stops shortening.
+// stone-on-stone contact beside it. No work created in a load–unload cycle, the elastic core, bad
+// parameters, and a column of stones under a constant load that stops shortening. The closed
+// forms through two particles: test_protocol_coated_stone_verification.cpp.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "hmadem/contact/coated_stone_law.hpp"
+#include "hmadem/core/error.hpp"
 #include "hmadem/core/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
-#include "hmadem/protocol/burgers_load_response.hpp"
-#include "hmadem/protocol/contact_verification.hpp"
 
 namespace hmadem {
 namespace {
-
-// K_k = K_m = 1.2e8 N/m, C_k = C_m = 3e8 N·s/m, R = 1 (fig. 2.7).
-const rheology::BurgersParameters kDocumentCase{1.2e8, 3e8, 1.2e8, 3e8};
-
-protocol::ContactVerificationResult creepWithFilm(double thickness_m, double residual_m,
-                                                  std::optional<double> duration = {}) {
-  protocol::ContactVerificationRequest r;
-  r.test = protocol::VerificationTest::Creep;
-  r.contact = kDocumentCase;
-  r.filmThickness_m = thickness_m;
-  r.filmResidual_m = residual_m;
-  r.duration_s = duration;
-  return protocol::runContactVerification(protocol::resolve(r));
-}
-
-TEST(CoatedStone, CreepSaturatesAtTheSqueezableFilmAsTheClosedFormSays) {
-  // F = 1.2e5 N: elastic 1 mm + Kelvin 1 mm, squeezable film a = 2(2 − 0.5) mm = 3 mm.
-  const auto out = creepWithFilm(2e-3, 0.5e-3);
-  EXPECT_LT(out.maxRelativeError, 1e-3);  // filmCreepCompression, every step of the run
-  const double a = 3e-3;
-  const double last = out.samples.back().simulated;
-  EXPECT_LT(last, a);         // the stones never bear: the creep stops short of them
-  EXPECT_GT(last, 0.99 * a);  // five saturation times C_m·a/F (7.5 s each) in the default run
-  // The creep stops: the last fifth of the run adds under 1 % of what the first fifth did.
-  const auto& s = out.samples;
-  const std::size_t fifth = s.size() / 5;
-  const double early = s[fifth].simulated - s.front().simulated;
-  const double late = s.back().simulated - s[s.size() - 1 - fifth].simulated;
-  EXPECT_LT(late, 0.01 * early);
-}
-
-TEST(CoatedStone, ThickFilmIsTodaysBurgersCreep) {
-  // 10 m of film against ~12 mm of creep: less than 0.1 % of the film used, so eq. 3.5 holds to
-  // that (the fluidity is 1 − δ_f/a).
-  const auto out = creepWithFilm(10.0, 0.0, 25.0);
-  double worst = 0.0;
-  for (const auto& sample : out.samples) {
-    const double burgers = protocol::creepOverlap(kDocumentCase, 1.2e5, sample.time_s);
-    worst = std::max(worst, std::abs(sample.simulated - burgers) / burgers);
-  }
-  EXPECT_LT(worst, 1e-3);
-}
-
-TEST(CoatedStone, RelaxationAtAFixedCompressionHasTheFilmsViscosity) {
-  protocol::ContactVerificationRequest r;
-  r.test = protocol::VerificationTest::Relaxation;
-  r.contact = kDocumentCase;
-  r.filmThickness_m = 1e-3;  // a = 2 mm, u0 = 1 mm: the dashpot at half its fluidity
-  r.overlap_m = 1e-3;
-  const auto out = protocol::runContactVerification(protocol::resolve(r));
-  EXPECT_LT(out.maxRelativeError, 0.005);  // the 0.5 % of the film-free relaxation check
-}
 
 TEST(CoatedStone, BadFilmParametersNameTheirKey) {
   const BurgersLawParameters mastic;
@@ -159,7 +106,8 @@ ColumnRun runColumn(const ContactModel& law, double film, double seconds) {
     scene.particles.addSphere(Vec3(0, 0, r + film + k * (2 * r + 2 * film)), r, 2650.0);
   for (std::size_t p = 0; p < 5; ++p) scene.particles.flags[p] |= kNoRotation;
   scene.walls.push_back(makePlane(Vec3::Zero(), Vec3::UnitZ(), "bottom"));
-  scene.inertialMassScale = 1e6;  // quasi-static: inertia is irrelevant to a creep test
+  // Quasi-static: the column's natural period (0.06 s) is far below the creep time (200 s).
+  scene.inertialMassScale = 1e6;
   scene.dt =
       0.1 * std::sqrt(scene.inertialMassScale * scene.particles.mass[0] / maxStiffness(law, 2 * r));
   Simulation sim(std::move(scene));
