@@ -1,5 +1,5 @@
 """`hmadem run` of a small gyratory compaction with the mastic film (issue 13): a 100 mm mold with
-the Superpave 19 mix cut at 9.5 mm (about 150 particles), the coated-stone contact with its
+the Superpave 19 mix cut at 9.5 mm, 90 mm high (about 160 particles), the coated-stone contact with its
 defaults from the mix, 2 gyrations. Checks that the film's thickness is the mix's binder film
 (surface-area method, recomputed here from the mix file), that log.txt and summary.json say so,
 that the stones overlap no more than the stone core's elastic give allows, and that bad film
@@ -20,7 +20,7 @@ check = Checks("run_sgc_film")
 with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
     mix = f.read()
 mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 9.5")
-mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 50.0")
+mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 90.0")
 write("mix.toml", mix)
 
 # The binder film of the mix by the surface-area method (../shared/reference/film-thickness.md):
@@ -39,7 +39,7 @@ protocol = "sgc"
 seed = 3
 [mold]
 diameter_mm = 100.0
-height_mm = 140.0
+height_mm = 250.0
 [mix]
 file = "mix.toml"
 [contact]
@@ -56,7 +56,7 @@ gyrations = 2
 n_ini = 1
 n_des = 2
 n_max = 2
-target_inertial_number = 2e-2
+target_inertial_number = 1e-2
 snapshot_gyrations = [0, 2]
 """
 
@@ -77,14 +77,17 @@ check("contact: mastic film" in log, "log.txt names the film")
 overlap = summary.get("overlap", {})
 for key in ("pair_contacts", "mean_pct_of_radii_sum", "max_pct_of_radii_sum", "stones_bearing_pct"):
     check(key in overlap, f"summary.json overlap.{key}")
-# 600 kPa on 9.5–25 mm stones: contact forces of tens of newtons against K_c = 1 GPa × D, a few
-# micrometres; 1 % of R_a + R_b is far above that and far below the unlimited creep's 6–8 %.
-check(overlap.get("pair_contacts", 0) > 0, f"the specimen has contacts ({overlap})")
-check(overlap.get("max_pct_of_radii_sum", 100.0) < 1.0, f"stones overlap < 1 % of R_a + R_b ({overlap})")
+# 600 kPa through a few contacts per stone on 9.5–25 mm stones: hundreds of newtons against
+# K_c = 1 GPa × D, tens of micrometres, 0.1 % of R_a + R_b; the unlimited creep of the bare law
+# reached 6–8 % on average and 47–49 % at most (docs/validation/sgc.md). Bounds: mean 0.5 %,
+# max 3 %, the gyration's dynamics included.
+check(overlap.get("pair_contacts", 0) > 50, f"the specimen has contacts ({overlap})")
+check(overlap.get("mean_pct_of_radii_sum", 100.0) < 0.5, f"mean stone overlap < 0.5 % ({overlap})")
+check(overlap.get("max_pct_of_radii_sum", 100.0) < 3.0, f"max stone overlap < 3 % ({overlap})")
 
 
 def expect2(film_lines, what, key):
-    path = write("bad.toml", SCENARIO.format(film=film_lines))
+    path = write("bad.toml", SCENARIO.format(film=film_lines))  # noqa: E501
     subprocess.run(["rm", "-rf", "bad"])
     r = run_command(hmadem, "run", path, "-o", "bad")
     check(r.returncode == 2, f"{what}: exit 2 (got {r.returncode})")
