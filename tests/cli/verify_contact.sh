@@ -6,7 +6,7 @@ set -euo pipefail
 hmadem=$1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 doc=(--Km 1.2e8 --Cm 3e8 --Kk 1.2e8 --Ck 3e8)
-rm -rf relax sine creep bad1 bad2 bad3 bad4 bad5 err.txt  # the scratch folder outlives a run
+rm -rf relax sine creep film bad1 bad2 bad3 bad4 bad5 bad6 err.txt  # the scratch folder outlives a run
 
 "$hmadem" verify-contact --test relaxation "${doc[@]}" -o relax >/dev/null
 [ -f relax/verify.csv ] || fail "no verify.csv"
@@ -38,6 +38,19 @@ EOF
 python3 -c "import json; s=json.load(open('creep/summary.json')); assert s['max_relative_error'] < 0.005, s" \
   || fail "creep summary"
 
+# With a film (issue 13): the creep saturates at the squeezable film 2t = 4 mm, against the closed
+# form filmCreepCompression (1e-3), and the summary says so.
+"$hmadem" verify-contact --test creep "${doc[@]}" --film-thickness-um 2000 -o film >/dev/null
+python3 - film/summary.json film/verify.csv <<'EOF' || fail "film creep summary"
+import csv, json, sys
+s = json.load(open(sys.argv[1]))
+assert s["simulated"] == "film_compression_m" and s["analytic_kind"] == "closed_form", s
+assert abs(s["squeezable_film_m"] - 4e-3) < 1e-12, s
+assert s["max_relative_error"] < 1e-3, s["max_relative_error"]
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert 0.99 * 4e-3 < float(rows[-1]["simulated"]) < 4e-3, rows[-1]
+EOF
+
 expect2() {
   set +e
   "$hmadem" verify-contact "$@" >/dev/null 2>err.txt
@@ -52,6 +65,8 @@ expect2 --test creep "${doc[@]}" --mass 1 --dt 1e-3 -o bad3  # limit 2·sqrt(1/1
 grep -q "stability limit" err.txt || fail "the --dt message names the stability limit"
 expect2 --test sinusoid "${doc[@]}" --frequency 1 -o bad4  # no amplitude
 expect2 --test wobble "${doc[@]}" -o bad5
+expect2 --test sinusoid "${doc[@]}" --amplitude 1 --frequency 1 --film-thickness-um 500 -o bad6
+grep -q "film-thickness-um" err.txt || fail "the film's sinusoid refusal names the flag"
 expect2 --test relaxation "${doc[@]}" -o relax  # output exists, no --overwrite
 "$hmadem" verify-contact --test relaxation "${doc[@]}" --duration 1 -o relax --overwrite >/dev/null
 echo "verify-contact: ok"
