@@ -1,4 +1,4 @@
-// `hmadem run SCENARIO.toml -o DIR [--threads N] [--set key=value]... [--force]`
+// `hmadem run SCENARIO.toml -o DIR [--threads N] [--set key=value]... [--force] [--strict]`
 
 #include "commands.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
@@ -23,6 +23,10 @@ void addRunCommand(CLI::App& root, CommandRunner& runner) {
   cmd->add_option("--set", options->overrides,
                   "Override a scenario key, e.g. --set mold.diameter_mm=100 (repeatable)");
   cmd->add_flag("--force", options->force, "Replace the contents of an existing output folder");
+  cmd->add_flag("--strict", options->strict,
+                "Exit with code 1 when the run gave any warning (a failed quasi-static check, a "
+                "density above G_mm, a settle not at rest, a preload not reached); without it "
+                "warnings are printed, logged and listed in summary.json, and the exit code is 0");
   cmd->callback(
       [&runner, options] { runner = [options] { return protocol::runScenario(*options); }; });
 }

@@ -55,5 +55,16 @@ TEST(SummaryJson, RunSummaryHasTheContractKeys) {
   EXPECT_TRUE(toJson(run)["particle_steps_per_second"].is_null());
 }
 
+TEST(SummaryJson, WholeCycleIsAnInteger) {
+  // "cycle": 20, not 20.0 (issue 15); a run stopped between gyrations keeps its fraction.
+  RunSummary run{"sgc", 10, 100, 1.0, {100.0, 4.0, 96.0, 20.0}};
+  const std::string text = toJson(run).dump();
+  EXPECT_NE(text.find("\"cycle\":20,"), std::string::npos) << text;
+  EXPECT_TRUE(toJson(run)["final"]["cycle"].is_number_integer());
+  run.final.cycle = 20.5;
+  EXPECT_TRUE(toJson(run)["final"]["cycle"].is_number_float());
+  EXPECT_DOUBLE_EQ(toJson(run)["final"]["cycle"].get<double>(), 20.5);
+}
+
 }  // namespace
 }  // namespace hmadem::io

@@ -25,7 +25,15 @@ void RunLog::line(std::string_view message) {
   fmt::print(file_.get(), "{:%Y-%m-%d %H:%M:%S}  +{:.3f} s  {}\n", fmt::localtime(now), elapsed,
              message);
   std::fflush(file_.get());
-  if (!echo_) return;
+  if (echo_) send(message);
+}
+
+void RunLog::echo(std::string_view message) {
+  const std::lock_guard lock(mutex_);
+  send(message);
+}
+
+void RunLog::send(std::string_view message) {
   if (sink_) {
     sink_(message);
   } else {

@@ -30,11 +30,17 @@ class RunLog {
     line(fmt::format(format, std::forward<Args>(args)...));
   }
 
+  // `message` on the console only (through the sink), whether or not lines are echoed: the
+  // first warning of a kind, the end-of-run summary (RunOutput::warn).
+  void echo(std::string_view message);
+
   void setEcho(bool echo) { echo_ = echo; }
   void setEchoSink(EchoSink sink) { sink_ = std::move(sink); }
   const std::string& path() const { return path_; }
 
  private:
+  void send(std::string_view message);  // to the sink or stderr; the caller holds mutex_
+
   struct Close {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };

@@ -1,6 +1,7 @@
 #include "hmadem/io/summary_json.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,15 @@
 #include "hmadem/core/error.hpp"
 
 namespace hmadem::io {
+
+nlohmann::json cycleJson(double cycle) {
+  // Gyrations and passes are counts: 20, not 20.0; a run stopped between two is fractional.
+  const double whole = std::round(cycle);
+  if (std::isfinite(cycle) && whole == cycle && std::abs(whole) < 9e15) {
+    return static_cast<std::int64_t>(whole);
+  }
+  return cycle;
+}
 
 nlohmann::json toJson(const RunSummary& s) {
   nlohmann::json out;
@@ -23,7 +33,7 @@ nlohmann::json toJson(const RunSummary& s) {
   out["final"] = {{"height_mm", s.final.height_mm},
                   {"air_voids_pct", s.final.air_voids_pct},
                   {"gmm_pct", s.final.gmm_pct},
-                  {"cycle", s.final.cycle}};
+                  {"cycle", cycleJson(s.final.cycle)}};
   return out;
 }
 

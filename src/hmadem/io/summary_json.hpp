@@ -23,6 +23,9 @@ struct RunSummary {
   } final;
 };
 
+// A cycle count as JSON: an integer when whole (20), else the number (20.5).
+nlohmann::json cycleJson(double cycle);
+
 // The contract object, with particle_steps_per_second = particles * steps / wall_seconds
 // (null when no time was measured). Callers add their own keys to the result.
 nlohmann::json toJson(const RunSummary& summary);

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "hmadem/core/error.hpp"
@@ -36,6 +37,15 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
       kneading.platePressure_kPa, kneading.speedSetting, kneading.cyclePeriod_s, kneading.passes,
       kneading.massScale);
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  outputs.useMix(definition);
+  {
+    const double dt = compactionTimeStep(sim, definition, kneading.massScale);
+    const double passTime = 0.5 * kneading.cyclePeriod_s;
+    outputs.announcePlan(runPlan(
+        sim, settleDefinition,
+        {"kneading", std::ceil(kneading.passes * passTime / dt), kneading.stopHeight_mm > 0.0,
+         fmt::format("kneading.passes {} x {:g} s / dt {:.3g} s", kneading.passes, passTime, dt)}));
+  }
   SpecimenFrame frame;
   frame.area_m2 = area;
   frame.bottomWall = 0;
@@ -93,11 +103,10 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
                       {"seat_pressure_kPa", kneading.seatPressure_kPa},
                       {"passes", kneading.passes},
                       {"plate_sides", kneading.plateSides}};
-  io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print("done: {} steps in {:.3g} s, {} passes, height {:.2f} mm, air voids {:.2f} %",
                      json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(),
                      last.pass, last.height_mm, last.air_voids_pct);
-  return code;
+  return finishRun(output, json, options, code);
 }
 
 }  // namespace hmadem::protocol

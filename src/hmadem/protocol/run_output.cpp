@@ -1,5 +1,7 @@
 #include "hmadem/protocol/run_output.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "hmadem/io/specimen_writer.hpp"
@@ -22,13 +24,74 @@ io::ParticleView viewOf(const Scene& scene) {
 }  // namespace
 
 RunOutput::RunOutput(const std::string& directory, bool force,
-                     std::vector<std::string> extraColumns)
+                     std::vector<std::string> extraColumns,
+                     std::shared_ptr<io::RunWarnings> warnings)
     : dir_(io::OutputDir::create(directory, force)),
       log_(dir_.file("log.txt"), false),
       curve_(dir_.file("curve.csv"), allColumns(std::move(extraColumns))),
-      snapshots_(dir_.snapshots()) {}
+      snapshots_(dir_.snapshots()),
+      warnings_(warnings ? std::move(warnings) : std::make_shared<io::RunWarnings>()) {
+  // Console lines scroll above the progress line instead of tearing it.
+  log_.setEchoSink([this](std::string_view text) { progress_.message(text); });
+}
+
+void RunOutput::warn(std::string_view kind, std::string_view key, const std::string& message) {
+  const std::string text = fmt::format("warning: {} [change {}]", message, key);
+  log_.line(text);
+  if (warnings_->add(kind, key, message)) {
+    log_.echo(fmt::format("hmadem: {} (more '{}' warnings go to {} only; counted at the end)", text,
+                          kind, log_.path()));
+  }
+}
+
+void RunOutput::setDensityCheck(double fineToCoarse, double binderToCoarse,
+                                std::string overlapKey) {
+  fineToCoarse_ = fineToCoarse;
+  binderToCoarse_ = binderToCoarse;
+  overlapKey_ = std::move(overlapKey);
+}
+
+void RunOutput::checkDensity(double airVoids_pct, double cycle, std::string_view basis) {
+  if (!(airVoids_pct < 0.0)) return;
+  // Eq. 4-1: V_v = 1 − V_CA·(1 + V_FA/V_CA + V_be/V_CA), so the spheres' own solid fraction is
+  // V_CA = (1 − V_v) / (1 + ratios). Equal spheres fill at most 0.74 without overlapping.
+  const double coarse = (1.0 - airVoids_pct / 100.0) / (1.0 + fineToCoarse_ + binderToCoarse_);
+  constexpr double kDensestSpherePacking = 0.7405;
+  const bool overlap = coarse > kDensestSpherePacking;
+  const std::string why =
+      overlap ? fmt::format(
+                    "the spheres alone fill {:.3f} of the specimen, more than spheres "
+                    "can without overlapping (0.74): the contacts let them sink into "
+                    "each other",
+                    coarse)
+              : fmt::format(
+                    "the spheres fill {:.3f} of the specimen, and eq. 4-1 adds {:.3f} "
+                    "of fine aggregate and {:.3f} of binder per unit of them: the mix "
+                    "ratios do not fit this packing (a coarser cut-off lowers them)",
+                    coarse, fineToCoarse_, binderToCoarse_);
+  warn("impossible_density", overlap ? overlapKey_ : "mix.cutoff_mm",
+       fmt::format("impossible density at cycle {:g}: {:.2f} % of G_mm (air voids {:.2f} %, {}), "
+                   "denser than the mix's maximum theoretical density; {}",
+                   cycle, 100.0 - airVoids_pct, airVoids_pct, basis, why));
+}
+
+void RunOutput::announcePlan(const RunPlan& plan) {
+  plan_ = plan;
+  estimatePending_ = !plan.stages.empty();
+  const std::string text = describePlan(plan);
+  log_.line(text);
+  log_.echo("hmadem: " + text);
+}
+
+void RunOutput::finishWarnings() {
+  const std::string line = "warnings: " + warnings_->summaryLine();
+  log_.line(line);
+  progress_.finish();
+  log_.echo("hmadem: " + line);
+}
 
 void RunOutput::record(const CurveRow& row) {
+  checkDensity(row.air_voids_pct, row.cycle, "from the height");
   std::vector<double> values = {
       row.time_s,        row.step,    row.cycle,        row.height_mm,
       row.air_voids_pct, row.gmm_pct, row.pressure_kPa, row.kinetic_energy_J};
@@ -51,6 +114,12 @@ void RunOutput::showProgress(const Scene& scene, const char* stage, double fract
   state.steps_per_second =
       wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
   progress_.update(state);
+  if (estimatePending_ && wallSeconds >= kEstimateAfter_s && state.steps_per_second > 0.0) {
+    estimatePending_ = false;
+    const std::string text = describeEstimate(plan_, state.steps_per_second, wallSeconds);
+    log_.line(text);
+    log_.echo("hmadem: " + text);
+  }
 }
 
 int RunOutput::snapshot(const Scene& scene, double cycle, double height_mm) {

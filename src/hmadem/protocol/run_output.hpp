@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hmadem/core/simulation.hpp"
@@ -13,7 +14,9 @@
 #include "hmadem/io/output_dir.hpp"
 #include "hmadem/io/progress.hpp"
 #include "hmadem/io/run_log.hpp"
+#include "hmadem/io/run_warnings.hpp"
 #include "hmadem/io/snapshot_series.hpp"
+#include "hmadem/protocol/run_estimate.hpp"
 
 namespace hmadem::protocol {
 
@@ -32,9 +35,28 @@ struct CurveRow {
 
 class RunOutput {
  public:
-  RunOutput(const std::string& directory, bool force, std::vector<std::string> extraColumns);
+  // `warnings` is shared with another RunOutput of the same run (the settle/ folder of a
+  // compaction run counts into the run's summary); a new set when null.
+  RunOutput(const std::string& directory, bool force, std::vector<std::string> extraColumns,
+            std::shared_ptr<io::RunWarnings> warnings = nullptr);
 
+  // Writes the row and warns when its density passes G_mm (checkDensity on air_voids_pct).
   void record(const CurveRow& row);
+  // A warning: to log.txt always, to the console the first time of its kind, counted for
+  // summary.json. `key` is the scenario key a user changes to avoid it.
+  void warn(std::string_view kind, std::string_view key, const std::string& message);
+  // Air voids below zero (%G_mm above 100) cannot be: the particles overlap more than the
+  // contact law should let them, or the mix ratios of eq. 4-1 do not fit the packing. `basis`
+  // says which air voids ("from the height", "from the particle volumes").
+  void checkDensity(double airVoids_pct, double cycle, std::string_view basis);
+  // The eq. 4-1 ratios of the run, so checkDensity can tell overlap from a mix misfit, and the
+  // contact-law key that limits overlap.
+  void setDensityCheck(double fineToCoarse, double binderToCoarse, std::string overlapKey);
+  // Tells the plan now (log.txt and console); the first showProgress after kEstimateAfter_s of
+  // wall time adds the projected time.
+  void announcePlan(const RunPlan& plan);
+  // Ends the run's console output: the warnings' one-line summary (to log.txt too).
+  void finishWarnings();
   // Writes snapshots/snapshot_NNNN.vtp and specimen_NNNN.csv with an index row.
   int snapshot(const Scene& scene, double cycle, double height_mm);
   void writeSpecimen(const Scene& scene);
@@ -46,6 +68,8 @@ class RunOutput {
   const io::OutputDir& dir() const { return dir_; }
   io::RunLog& log() { return log_; }
   io::Progress& progress() { return progress_; }
+  const io::RunWarnings& warnings() const { return *warnings_; }
+  std::shared_ptr<io::RunWarnings> sharedWarnings() const { return warnings_; }
 
  private:
   io::OutputDir dir_;
@@ -53,6 +77,11 @@ class RunOutput {
   io::CurveWriter curve_;
   io::SnapshotSeries snapshots_;
   io::Progress progress_;
+  std::shared_ptr<io::RunWarnings> warnings_;
+  double fineToCoarse_ = 0.0, binderToCoarse_ = 0.0;
+  std::string overlapKey_ = "contact.law";
+  RunPlan plan_;
+  bool estimatePending_ = false;
 };
 
 }  // namespace hmadem::protocol

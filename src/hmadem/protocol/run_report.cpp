@@ -3,10 +3,13 @@
 #include <fmt/core.h>
 #include <omp.h>
 
+#include <cmath>
 #include <filesystem>
+#include <variant>
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/motion/time_step.hpp"
 
 namespace hmadem::protocol {
 
@@ -63,6 +66,54 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   return json;
 }
 
+std::string threadCount(int threads) {
+  return fmt::format("{} thread{}", threads, threads == 1 ? "" : "s");
+}
+
+std::string overlapKey(const SceneDefinition& definition) {
+  return std::holds_alternative<LinearLaw>(definition.particleLaw)
+             ? "contact.normal_stiffness_N_per_m"
+             : "contact.burgers.E1_MPa or contact.burgers.eta1_MPa_s";
+}
+
+RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction) {
+  const Scene& scene = sim.scene();
+  RunPlan plan;
+  plan.particles = static_cast<std::int64_t>(scene.particles.size());
+  // The settle stage steps √S longer (settle_stage.cpp, HeavierParticles).
+  const double dt = scene.dt * std::sqrt(settle.massScale);
+  plan.stages.push_back(
+      {"settle", std::ceil(settle.maxTime_s / dt), true,
+       fmt::format("settle.max_time_s {:g} s / dt {:.3g} s", settle.maxTime_s, dt)});
+  if (compaction.steps > 0.0) plan.stages.push_back(std::move(compaction));
+  return plan;
+}
+
+double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale) {
+  if (definition.engine.timeStep_s > 0.0) return definition.engine.timeStep_s;
+  Scene& scene = sim.scene();
+  const double before = scene.inertialMassScale;
+  scene.inertialMassScale = massScale;
+  const double dt = criticalTimeStep(scene, definition.engine.timeStepSafety);
+  scene.inertialMassScale = before;
+  return dt;
+}
+
+int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
+  const io::RunWarnings& warnings = output.warnings();
+  summary["warnings"] = warnings.toJson();
+  summary["strict"] = options.strict;
+  io::writeJsonFile(output.dir().file("summary.json"), summary);
+  output.finishWarnings();
+  if (options.strict && warnings.count() > 0 && code == 0) {
+    output.log().print("--strict: {} warning(s), exit code 1", warnings.count());
+    fmt::print(stderr, "hmadem: --strict: the run gave {} warning(s) (above); exit code 1\n",
+               warnings.count());
+    return 1;
+  }
+  return code;
+}
+
 namespace {
 std::string settleFolder(const std::string& outputDir) {
   return (std::filesystem::path(outputDir) / "settle").string();
@@ -73,9 +124,29 @@ CompactionOutputs::CompactionOutputs(const RunOptions& options,
                                      std::vector<std::string> curveColumns,
                                      const std::string& protocol, std::uint64_t seed)
     : output(options.outputDir, options.force, std::move(curveColumns)),
-      settle(settleFolder(options.outputDir), options.force, {}) {
-  output.log().print("hmadem run {} (protocol {}, seed {}, {} threads)", options.scenarioFile,
-                     protocol, seed, omp_get_max_threads());
+      settle(settleFolder(options.outputDir), options.force, {}, output.sharedWarnings()) {
+  output.log().print("hmadem run {} (protocol {}, seed {}, {})", options.scenarioFile, protocol,
+                     seed, threadCount(omp_get_max_threads()));
+}
+
+void useMix(RunOutput& output, const SceneDefinition& definition) {
+  output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
+                         overlapKey(definition));
+  for (const std::string& note : definition.mix.notes) {
+    output.log().print("mix: note: {}", note);
+    output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));
+  }
+}
+
+void CompactionOutputs::useMix(const SceneDefinition& definition) {
+  protocol::useMix(output, definition);
+  settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
+                         overlapKey(definition));
+}
+
+void CompactionOutputs::announcePlan(const RunPlan& plan) {
+  output.log().line(describePlan(plan));
+  settle.announcePlan(plan);
 }
 
 int reportInstability(const InstabilityError& error, RunOutput& output,

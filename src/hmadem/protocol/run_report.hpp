@@ -8,6 +8,7 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/simulation.hpp"
+#include "hmadem/protocol/run_estimate.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
@@ -45,9 +46,38 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
 struct CompactionOutputs {
   CompactionOutputs(const RunOptions& options, std::vector<std::string> curveColumns,
                     const std::string& protocol, std::uint64_t seed);
+  // Both folders check densities against the run's eq. 4-1 ratios; the mix reader's notes go to
+  // the console and log.txt.
+  void useMix(const SceneDefinition& definition);
+  // The plan in both logs and on the console; the settle stage, which runs first, measures the
+  // rate for the estimate.
+  void announcePlan(const RunPlan& plan);
   RunOutput output;
   RunOutput settle;
 };
+
+// The mix reader's notes (what it assumed, mix::Mix::notes) to log.txt and the console, and the
+// density check against the run's eq. 4-1 ratios.
+void useMix(RunOutput& output, const SceneDefinition& definition);
+
+// "1 thread", "2 threads".
+std::string threadCount(int threads);
+
+// The contact-law keys that limit how far particles sink into each other (named by the
+// impossible-density warning).
+std::string overlapKey(const SceneDefinition& definition);
+
+// The plan of a run told before it starts: the settle stage (at most settle.max_time_s at the
+// settle time step of `sim`), then `compaction` (none when its steps are 0).
+RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction);
+// The compaction's time step before the settle has run: [engine] time_step_s, or the automatic
+// step of the scene at inertial mass scale `massScale` (what the run switches to after settle).
+double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale);
+
+// The end of every run: summary.json gets `warnings` (count and kinds) and is written; the
+// warnings' one-line summary goes to the console and log.txt. Returns `code`, or 1 when
+// --strict and any warning was given (a failed quasi-static check, an impossible density, ...).
+int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code);
 
 // A run that went unstable: says so in log.txt and on stderr, marks `summaryExtra` with
 // status "unstable" and the message, and returns exit code 1 (files written so far are kept).

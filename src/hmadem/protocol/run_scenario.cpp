@@ -24,9 +24,11 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   reader.finish();  // every key checked before any work starts
 
   RunOutput output(options.outputDir, options.force, {});
-  output.log().print("hmadem run {} (protocol settle, seed {}, {} threads)", options.scenarioFile,
-                     definition.seed, omp_get_max_threads());
+  output.log().print("hmadem run {} (protocol settle, seed {}, {})", options.scenarioFile,
+                     definition.seed, threadCount(omp_get_max_threads()));
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  useMix(output, definition);
+  output.announcePlan(runPlan(sim, settleDefinition, {}));
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = 0;
@@ -70,11 +72,10 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
-  io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",
                      summary.steps, summary.wall_seconds, units::toMm(result.height_m),
                      1.0 - voids / 100.0);
-  return code;
+  return finishRun(output, json, options, code);
 }
 
 }  // namespace

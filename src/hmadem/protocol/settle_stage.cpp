@@ -1,5 +1,7 @@
 #include "hmadem/protocol/settle_stage.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -128,9 +130,12 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
     output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
                        result.kineticEnergyRatio);
   } else {
-    output.log().print(
-        "warning: settle did not reach KE/E_ref < {:.3g} within {:.4g} s (now {:.3g})",
-        definition.kineticEnergyRatio, definition.maxTime_s, result.kineticEnergyRatio);
+    output.warn("not_settled", "settle.max_time_s",
+                fmt::format("settle did not reach KE/E_ref < {:.3g} within settle.max_time_s "
+                            "{:.4g} s (now {:.3g}): the compaction starts from a moving packing; "
+                            "raise settle.max_time_s or settle.kinetic_energy_ratio",
+                            definition.kineticEnergyRatio, definition.maxTime_s,
+                            result.kineticEnergyRatio));
   }
   return result;
 }

@@ -1,5 +1,7 @@
 #include "hmadem/protocol/sgc_protocol.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -47,6 +49,23 @@ double particleVoidsPct(const Scene& scene, const SgcFrame& frame, double height
   return airVoidsPct(volume, area, height_m, frame.ratios);
 }
 
+// The key that sets the mass scale of the compaction: the user's explicit scale, or the target
+// inertial number the automatic scale follows.
+std::string quasiStaticKey(const SgcDefinition& sgc) {
+  return sgc.explicitMassScale ? "engine.inertial_mass_scale" : "sgc.target_inertial_number";
+}
+
+std::string quasiStaticAdvice(const SgcDefinition& sgc) {
+  if (sgc.explicitMassScale) {
+    return "lower engine.inertial_mass_scale (or remove it: the automatic scale follows "
+           "sgc.target_inertial_number)";
+  }
+  return fmt::format(
+      "lower sgc.target_inertial_number (now {:g}); the mass scale S = "
+      "(I_target/I_1)^2 and the platen's strain-rate cap follow it",
+      sgc.targetInertialNumber);
+}
+
 }  // namespace
 
 SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& frame,
@@ -78,6 +97,12 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
   preload.tolerance = sgc.preloadTolerance;
   preload.maxTime_s = sgc.preloadMaxTime_s;
   result.preloaded = preloadServo(sim, servo, preload, result.preload_time_s);
+  if (!result.preloaded) {
+    output.warn(
+        "preload_not_reached", "sgc.preload_max_time_s",
+        fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
+                    sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s));
+  }
   output.log().print("sgc: platen placed at {:.2f} mm, preload {} after {:.3g} s ({:.1f} kPa)",
                      units::toMm(top), result.preloaded ? "reached" : "NOT reached",
                      result.preload_time_s, units::toKPa(servo.pressure_Pa(scene)));
@@ -130,14 +155,18 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
       result.maxInertialNumber = std::max(result.maxInertialNumber, s.inertial_number);
       result.maxKineticToWork = std::max(result.maxKineticToWork, s.kinetic_to_work);
       if (s.inertial_number > sgc.warnInertialNumber || s.kinetic_to_work > sgc.warnKineticToWork) {
-        if (++result.quasiStaticWarnings <= 5) {
-          output.log().print(
-              "warning: gyration {} left the quasi-static regime (inertial number {:.3g} > {:.3g} "
-              "or kinetic/work {:.3g} > {:.3g}): lower the mass scale",
-              s.gyration, s.inertial_number, sgc.warnInertialNumber, s.kinetic_to_work,
-              sgc.warnKineticToWork);
-        }
+        ++result.quasiStaticWarnings;
+        output.warn("quasi_static", quasiStaticKey(sgc),
+                    fmt::format("gyration {} left the quasi-static regime (inertial number {:.3g} "
+                                "> {:.3g} or kinetic/work {:.3g} > {:.3g}): {}",
+                                s.gyration, s.inertial_number, sgc.warnInertialNumber,
+                                s.kinetic_to_work, sgc.warnKineticToWork, quasiStaticAdvice(sgc)));
       }
+    }
+    // One impossible-density warning a row: the particle volumes are looked at when the height
+    // alone did not already give one.
+    if (s.air_voids_pct >= 0.0) {
+      output.checkDensity(s.air_voids_particles_pct, cycle, "from the particle volumes");
     }
     output.log().print(
         "gyration {:.3g}: height {:.3f} mm, air voids {:.3f} % (particles {:.3f} %), "
@@ -180,10 +209,6 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
         break;
       }
     }
-  }
-  if (result.quasiStaticWarnings > 5) {
-    output.log().print("warning: {} gyrations in all left the quasi-static regime",
-                       result.quasiStaticWarnings);
   }
   return result;
 }

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "hmadem/core/error.hpp"
@@ -62,6 +63,15 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
       sgc.servo.maxStrainRate_1_s, sgc.gyration.angle_deg, sgc.gyration.speed_rpm,
       sgc.gyration.kinematics == control::GyrationKinematics::Real ? "real" : "seed");
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  outputs.useMix(definition);
+  {
+    const double dt = compactionTimeStep(sim, definition, compactionScale);
+    const double period = sgc.gyration.period_s();
+    outputs.announcePlan(runPlan(
+        sim, settleDefinition,
+        {"sgc", std::ceil(sgc.gyrations * period / dt), sgc.stopHeight_mm > 0.0,
+         fmt::format("sgc.gyrations {} x {:g} s / dt {:.3g} s", sgc.gyrations, period, dt)}));
+  }
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = kBottomPlaten;
@@ -127,12 +137,11 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
                           {"max_kinetic_to_work", result.maxKineticToWork},
                           {"warnings", result.quasiStaticWarnings},
                           {"passed", result.quasiStaticWarnings == 0}};
-  io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print(
       "done: {} steps in {:.3g} s, {} gyrations, height {:.2f} mm, air voids {:.2f} %",
       json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(), last.gyration,
       last.height_mm, last.air_voids_pct);
-  return code;
+  return finishRun(output, json, options, code);
 }
 
 }  // namespace hmadem::protocol

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "hmadem/core/error.hpp"
@@ -40,6 +41,14 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
                         vibratory.vibrators),
       vibratory.speed_vpm, vibratory.headMass_kg, vibratory.massScale);
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  outputs.useMix(definition);
+  {
+    const double dt = compactionTimeStep(sim, definition, vibratory.massScale);
+    outputs.announcePlan(
+        runPlan(sim, settleDefinition,
+                {"vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
+                 fmt::format("vibratory.time_s {:g} s / dt {:.3g} s", vibratory.time_s, dt)}));
+  }
   SpecimenFrame frame;
   frame.area_m2 = area;
   frame.bottomWall = 0;
@@ -94,12 +103,11 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
                        {"time_s", vibratory.time_s},
                        {"preloaded", result.preloaded},
                        {"preload_time_s", result.preload_time_s}};
-  io::writeJsonFile(output.dir().file("summary.json"), json);
   output.log().print(
       "done: {} steps in {:.3g} s, {:.4g} cycles, height {:.2f} mm, air voids {:.2f} %",
       json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(), last.cycle,
       last.height_mm, last.air_voids_pct);
-  return code;
+  return finishRun(output, json, options, code);
 }
 
 }  // namespace hmadem::protocol

@@ -1,0 +1,46 @@
+#include "hmadem/protocol/run_estimate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace hmadem::protocol {
+
+double RunPlan::steps() const {
+  double total = 0.0;
+  for (const StagePlan& s : stages) total += s.steps;
+  return total;
+}
+
+std::string clockTime(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  if (s >= 3600) return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
+  return fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+std::string describePlan(const RunPlan& plan) {
+  std::string line = fmt::format("plan: {} particles", plan.particles);
+  for (const StagePlan& s : plan.stages) {
+    line += fmt::format("; {} {}{:.3g} steps", s.stage, s.atMost ? "at most " : "", s.steps);
+    if (!s.why.empty()) line += " (" + s.why + ")";
+  }
+  return line;
+}
+
+std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s) {
+  std::string line = fmt::format(
+      "estimate: {:.3g} steps/s measured over the first {:.1f} s:", stepsPerSecond, measured_s);
+  bool anyAtMost = false;
+  for (std::size_t i = 0; i < plan.stages.size(); ++i) {
+    const StagePlan& s = plan.stages[i];
+    anyAtMost = anyAtMost || s.atMost;
+    line += fmt::format("{} {} {}{}", i == 0 ? "" : ",", s.stage, s.atMost ? "at most " : "",
+                        clockTime(s.steps / stepsPerSecond));
+  }
+  line += fmt::format("; {} in all at this rate{}", clockTime(plan.steps() / stepsPerSecond),
+                      anyAtMost ? " or less" : "");
+  return line;
+}
+
+}  // namespace hmadem::protocol

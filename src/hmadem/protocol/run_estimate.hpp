@@ -1,0 +1,39 @@
+#pragma once
+// What a run is about to cost, told before the long work (issue 15: nobody should launch a
+// 40-minute settle by accident): the particles and the steps of each stage at once, then, after a
+// short measured stretch, the wall time those steps project to at the measured rate.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hmadem::protocol {
+
+struct StagePlan {
+  std::string stage;    // "settle", "sgc", "vibratory", "kneading"
+  double steps = 0.0;   // time steps the stage takes (at most, for a stage that may end early)
+  bool atMost = false;  // the stage may end early (settle at rest, a stop height)
+  std::string why;      // how the steps follow from the scenario, e.g. "max_time_s 3 s / dt 2e-5 s"
+};
+
+struct RunPlan {
+  std::int64_t particles = 0;
+  std::vector<StagePlan> stages;
+  double steps() const;
+};
+
+// Wall-clock seconds as "0:42", "12:05" or "1:02:03".
+std::string clockTime(double seconds);
+
+// "plan: 2000 particles; settle at most 1.5e+05 steps (max_time_s 3 s / dt 2e-05 s); ..."
+std::string describePlan(const RunPlan& plan);
+
+// "estimate: 3.4e+03 steps/s measured over the first 2.0 s: settle at most 0:44, sgc 5:53; 6:37
+// in all at this rate or less". The rate of the first stage stands for all (contacts grow as the
+// specimen compacts, so a compaction usually runs slower).
+std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s);
+
+// Seconds of wall time measured before the estimate is printed.
+inline constexpr double kEstimateAfter_s = 2.0;
+
+}  // namespace hmadem::protocol
