@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/io/svg_plot.hpp"
 #include "hmadem/study/run_folder.hpp"
+#include "voids_report.hpp"
 
 namespace hmadem::app {
 namespace {
@@ -41,14 +43,6 @@ struct VoidsOptions {
   // Which flags were given (a flag overrides the run folder's summary.json).
   bool hasDiameter = false, hasWidth = false, hasLength = false, hasHeight = false;
   bool hasBottom = false, hasFine = false, hasBinder = false;
-};
-
-// What to analyse: particles, bounds, mix ratios and where they came from.
-struct VoidsInput {
-  std::string specimenCsv;
-  analysis::SpecimenBounds bounds;
-  double fineToCoarse = 0.0, binderToCoarse = 0.0;
-  std::string outputDir;
 };
 
 // The run-folder contract (issue 7): summary.json's `specimen` object gives the bounds and ratios;
@@ -93,99 +87,6 @@ VoidsInput fromFlags(const VoidsOptions& o) {
   return in;
 }
 
-json percents(const std::vector<analysis::AirVoidPiece>& pieces) {
-  json out = json::array();
-  for (const auto& p : pieces) out.push_back(100.0 * p.air_voids);
-  return out;
-}
-
-json report(const analysis::AirVoidDistribution& d, const VoidsInput& in, const VoidsOptions& o) {
-  const analysis::SpecimenBounds& b = in.bounds;
-  json specimen = {{"shape", b.shape == SpecimenShape::cylinder ? "cylinder" : "box"},
-                   {"bottom_mm", b.bottom_m / kMm},
-                   {"height_mm", b.height_m / kMm},
-                   {"volume_mm3", d.volume_m3 / (kMm * kMm * kMm)}};
-  json layerBounds = json::array({d.layers.front().lower_m / kMm});
-  for (const auto& l : d.layers) layerBounds.push_back(l.upper_m / kMm);
-  json regionX = json::array({0.0}), regionY = json::array({0.0});
-  for (const auto& r : d.regions)
-    regionX.push_back(r.upper_m / kMm), regionY.push_back(r.upper_y_m / kMm);
-  json out = {
-      {"specimen_csv", in.specimenCsv},
-      {"snapshot", o.snapshot >= 0 ? json(o.snapshot) : json(nullptr)},
-      {"specimen", specimen},
-      {"fine_to_coarse", in.fineToCoarse},
-      {"binder_to_coarse", in.binderToCoarse},
-      {"air_voids_pct", 100.0 * d.air_voids},
-      {"coarse_aggregate_pct", 100.0 * d.coarse_fraction},
-      {"vertical_pct", percents(d.layers)},
-      {"lateral_pct", percents(d.regions)},
-      {"hi_vertical", d.hi_vertical},
-      {"hi_lateral", d.hi_lateral},
-      {"layers", d.layers.size()},
-      {"regions", d.regions.size()},
-      {"layer_bounds_mm", layerBounds},
-      {"particles", d.particles},
-      {"particles_inside", d.particles_inside},
-      {"particles_partly_outside", d.particles_partly_outside},
-      {"particles_outside", d.particles_outside},
-      {"particle_volume_outside_mm3", d.volume_outside_m3 / (kMm * kMm * kMm)},
-      {"partly_outside_rule", "a particle cut by the specimen bounds counts with its part inside"},
-      {"quadrature_error_estimate_mm3", d.quadrature_error_m3 / (kMm * kMm * kMm)}};
-  if (b.shape == SpecimenShape::cylinder) {
-    out["specimen"]["diameter_mm"] = b.diameter_m / kMm;
-    out["region_radii_mm"] = regionX;
-  } else {
-    out["specimen"]["length_mm"] = b.length_m / kMm;
-    out["specimen"]["width_mm"] = b.width_m / kMm;
-    out["region_half_length_mm"] = regionX;
-    out["region_half_width_mm"] = regionY;
-  }
-  return out;
-}
-
-void writeCsv(const std::string& path, const analysis::AirVoidDistribution& d) {
-  std::string text = "kind,index,lower_mm,upper_mm,air_voids_pct,coarse_volume_mm3,volume_mm3\n";
-  const auto rows = [&](const char* kind, const std::vector<analysis::AirVoidPiece>& pieces) {
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      const auto& p = pieces[i];
-      text += fmt::format("{},{},{:.6g},{:.6g},{:.8g},{:.10g},{:.10g}\n", kind, i, p.lower_m / kMm,
-                          p.upper_m / kMm, 100.0 * p.air_voids, p.coarse_volume_m3 / 1e-9,
-                          p.volume_m3 / 1e-9);
-    }
-  };
-  rows("layer", d.layers);
-  rows("region", d.regions);
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError({path, "-o", std::nullopt, "a writable folder"}, "cannot write");
-  std::fputs(text.c_str(), f);
-  std::fclose(f);
-}
-
-// Both profiles on one chart against relative position: layer mid-height over the specimen
-// height (0 bottom, 1 top) and region mid-boundary over the outer one (0 centre, 1 wall).
-void writePlot(const std::string& path, const analysis::AirVoidDistribution& d,
-               const analysis::SpecimenBounds& b) {
-  std::vector<double> zs, vs, rs, ls;
-  for (const auto& l : d.layers) {
-    zs.push_back((0.5 * (l.lower_m + l.upper_m) - b.bottom_m) / b.height_m);
-    vs.push_back(100.0 * l.air_voids);
-  }
-  for (const auto& r : d.regions) {
-    rs.push_back(0.5 * (r.lower_m + r.upper_m) / d.regions.back().upper_m);
-    ls.push_back(100.0 * r.air_voids);
-  }
-  io::SvgChart chart;
-  chart.title(fmt::format("Air voids: {:.2f} %, HI vertical {:.3f}, lateral {:.3f}",
-                          100.0 * d.air_voids, d.hi_vertical, d.hi_lateral));
-  chart.xAxis("relative position: height / specimen height, or region / outer boundary");
-  chart.yAxis("air voids (%)");
-  chart.xRange(0.0, 1.0);
-  chart.addLine("vertical (layers, bottom to top)", zs, vs);
-  chart.addLine("lateral (regions, centre to wall)", rs, ls);
-  chart.write(path);
-}
-
 ExitCode runVoids(const VoidsOptions& o) {
   if (o.runDir.empty() == o.specimen.empty()) {
     throw InputError({"", "RUN_DIR", std::nullopt, "either RUN_DIR or --specimen"},
@@ -219,14 +120,19 @@ ExitCode runVoids(const VoidsOptions& o) {
   const auto particles = study::readSpecimenCsv(in.specimenCsv);
   const auto d = analysis::airVoidDistribution(particles, in.bounds, parameters);
   fs::create_directories(out);
-  io::writeJsonFile((out / "voids.json").string(), report(d, in, o));
-  writeCsv((out / "voids.csv").string(), d);
-  writePlot((out / "voids.svg").string(), d, in.bounds);
+  const std::vector<std::string> files = {
+      (out / "voids.json").string(), (out / "voids.csv").string(), (out / "voids.svg").string()};
+  io::writeJsonFile(files[0], voidsReport(d, in, o.snapshot));
+  writeVoidsCsv(files[1], d);
+  writeVoidsPlot(files[2], d, in.bounds);
+  const auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : "-"; };
   fmt::print(
-      "{} particles ({} cut by the bounds, {} outside): air voids {:.3f} %, HI vertical "
-      "{:.4f}, lateral {:.4f}\nwrote {}\n",
+      "{} particles ({} cut by the bounds, {} outside): air voids {:.3f} %, HI vertical {}, "
+      "lateral {}\n",
       d.particles, d.particles_partly_outside, d.particles_outside, 100.0 * d.air_voids,
-      d.hi_vertical, d.hi_lateral, (out / "voids.json").string());
+      number(d.hi_vertical), number(d.hi_lateral));
+  for (const std::string& note : undefinedIndexNotes(d, in)) fmt::print("note: {}\n", note);
+  fmt::print("wrote {}, {}, {}\n", files[0], files[1], files[2]);
   return 0;
 }
 
