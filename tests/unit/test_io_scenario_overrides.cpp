@@ -78,7 +78,29 @@ TEST(ScenarioOverrides, BadSyntaxIsRejectedBeforeReading) {
   EXPECT_EQ(units.context().file, "--set");
   EXPECT_EQ(units.context().key, "mold.diameter_mm");
   EXPECT_NE(std::string(units.what()).find("cannot read value '150mm'"), std::string::npos);
+  // ... and say where the unit goes (issue 15): the key already has it.
+  EXPECT_NE(std::string(units.what())
+                .find("the unit belongs in the key name, not in the value: 'mold.diameter_mm' is "
+                      "already in mm; write 150"),
+            std::string::npos)
+      << units.what();
+  EXPECT_NE(std::string(badSet("sgc.pressure_kPa=600 kPa").what()).find("write 600"),
+            std::string::npos);
   EXPECT_EQ(badSet("particles.sizes_mm=[1, 2").context().key, "particles.sizes_mm");
+}
+
+TEST(ScenarioOverrides, UnitInAFileStringPointsAtTheKey) {
+  ScenarioReader reader =
+      ScenarioReader::fromString("[mold]\ndiameter_mm = \"150 mm\"\n", "s.toml", {});
+  const InputError e = inputError([&] { reader.number("mold.diameter_mm", Range::positive()); });
+  EXPECT_EQ(e.context().line, 2);
+  EXPECT_NE(std::string(e.what()).find("is already in mm; write 150"), std::string::npos)
+      << e.what();
+  // A string that is no number with a unit stays a plain type error.
+  ScenarioReader word =
+      ScenarioReader::fromString("[mold]\ndiameter_mm = \"wide\"\n", "s.toml", {});
+  const InputError plain = inputError([&] { word.number("mold.diameter_mm", Range::positive()); });
+  EXPECT_EQ(std::string(plain.what()).find("unit belongs"), std::string::npos) << plain.what();
 }
 
 TEST(ScenarioOverrides, CannotDescendIntoAValue) {

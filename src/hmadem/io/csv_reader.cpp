@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/io/toml_path.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -40,6 +41,13 @@ CsvTable CsvTable::read(const std::string& path) {
     const std::string content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const std::vector<std::string> fields = splitFields(content);
+    if (table.header_.empty() && fields.size() == 1 && content.find(';') != std::string::npos) {
+      throw InputError({path, "", lineNumber, "fields separated by ',' (comma)"},
+                       "the header '" + content +
+                           "' is separated by ';' (semicolon), as spreadsheets set to a "
+                           "decimal comma save CSV; save it with ',' between fields and '.' "
+                           "as the decimal point");
+    }
     if (table.header_.empty()) {
       table.header_ = fields;
       table.columns_.assign(fields.size(), {});
@@ -76,7 +84,18 @@ bool CsvTable::has(const std::string& column) const {
 const std::vector<double>& CsvTable::column(const std::string& name) const {
   const auto it = std::find(header_.begin(), header_.end(), name);
   if (it == header_.end()) {
-    throw InputError({path_, name, 1, "a column named '" + name + "'"}, "column missing");
+    std::string found;
+    for (const std::string& h : header_) found += (found.empty() ? "'" : ", '") + h + "'";
+    // A renamed column ("modulus_MPa" for "dynamic_modulus_MPa") is suggested when it is close.
+    std::string near;
+    std::size_t best = std::max<std::size_t>(2, name.size() / 2) + 1;
+    for (const std::string& h : header_) {
+      if (const std::size_t d = editDistance(h, name); d < best) best = d, near = h;
+    }
+    throw InputError({path_, name, 1, "a column named '" + name + "'"},
+                     "column missing; the header has " + std::to_string(header_.size()) +
+                         " column" + (header_.size() == 1 ? "" : "s") + ": " + found +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
   }
   return columns_[static_cast<std::size_t>(it - header_.begin())];
 }

@@ -5,6 +5,7 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/toml_path.hpp"
+#include "hmadem/io/unit_in_value.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -52,6 +53,10 @@ ScenarioOverride parseOverride(const std::string& text) {
   try {
     result.holder = toml::parse("value = " + value, std::string_view("--set"));
   } catch (const toml::parse_error& e) {
+    if (const auto hint = unitInValueHint(result.key, value)) {
+      throw InputError({"--set", result.key, std::nullopt, "a number"},
+                       "cannot read value '" + value + "': " + *hint);
+    }
     if (looksLikeTomlValue(value)) {
       throw InputError({"--set", result.key, std::nullopt, kForm},
                        "cannot read value '" + value + "': " + std::string(e.description()));

@@ -8,6 +8,7 @@
 
 #include "hmadem/io/scenario_override.hpp"
 #include "hmadem/io/toml_path.hpp"
+#include "hmadem/io/unit_in_value.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -136,7 +137,10 @@ double ScenarioReader::toNumber(const toml::node& node, InputErrorContext where,
     value = f->get();
   } else {
     where.expected = "a number " + range.describe();
-    throw InputError(where, "is " + describeType(node) + ", not a number");
+    const auto hint =
+        node.is_string() ? unitInValueHint(where.key, node.as_string()->get()) : std::nullopt;
+    throw InputError(where, "is " + describeType(node) + ", not a number" +
+                                (hint ? ": " + *hint : std::string()));
   }
   if (!range.contains(value)) {
     where.expected = range.describe();

@@ -1,5 +1,7 @@
 #include "hmadem/protocol/scenario_setup.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <random>
@@ -84,6 +86,23 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
     throw InputError(reader.context("mix.file", "a mix file with a [specimen] table"),
                      resolved.string() + " says nothing about the specimen (mass_g or height_mm)");
   }
+  // docs/formats/mix.md: the mold must be wider than the maximum aggregate size. Checked on the
+  // gradation, before sampling: a narrow mold's small specimen mass rounds the large bands to no
+  // particles at all, which would hide the problem and drop them silently.
+  const double maxSize_mm = mixFile.design.gradation.maximumSize_mm();
+  const bool cylinder = mold.shape == MoldShape::Cylinder;
+  const std::string widthKey = cylinder                          ? "mold.diameter_mm"
+                               : mold.width_mm <= mold.length_mm ? "mold.width_mm"
+                                                                 : "mold.length_mm";
+  const double width_mm = cylinder ? mold.diameter_mm : std::min(mold.length_mm, mold.width_mm);
+  if (width_mm <= maxSize_mm) {
+    throw InputError(
+        reader.context(widthKey, fmt::format("> {:g} mm, the maximum aggregate size of {}",
+                                             maxSize_mm, resolved.string())),
+        fmt::format("the mold ({:g} mm) is not wider than the mix's maximum aggregate size "
+                    "({:g} mm)",
+                    width_mm, maxSize_mm));
+  }
   mix::SpecimenTarget target = *mixFile.specimen;
   target.shape =
       mold.shape == MoldShape::Cylinder ? mix::SpecimenShape::Cylinder : mix::SpecimenShape::Box;
@@ -92,7 +111,7 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
   target.width_m = mold.width_mm * units::mm;
   const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
   const mix::VolumeRatios volume = mix::volumeRatios(mixFile.design);
-  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string()};
+  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string(), mixFile.notes};
 
   ParticleDefinition p;
   p.diameters_m = particles.diameters_m;

@@ -50,7 +50,8 @@ struct EngineSettings {
 struct MixRatios {
   double fineToCoarse = 0.0;
   double binderToCoarse = 0.0;
-  std::string mixFile;  // empty without a mix
+  std::string mixFile;             // empty without a mix
+  std::vector<std::string> notes;  // what the mix reader assumed (mix::Mix::notes), for log.txt
 };
 
 struct SceneDefinition {
