@@ -15,6 +15,7 @@
 #include "hmadem/mix/particle_sizes.hpp"
 #include "hmadem/mix/specimen.hpp"
 #include "hmadem/mix/volumetrics.hpp"
+#include "mix_report.hpp"
 
 namespace hmadem::app {
 
@@ -23,148 +24,59 @@ namespace {
 using nlohmann::json;
 using namespace hmadem::mix;
 
-// Cut-offs of the founding document's cut-off study (ch. 4) and its standard specimen.
-const std::vector<double> kStudyCutoffs_mm{9.5, 4.75, 2.36, 1.18};
-constexpr double kStudyDiameter_m = 0.150;
-constexpr double kStudyHeight_m = 0.115;
-
-json optionalNumber(const std::optional<double>& v) {
-  return v ? json(*v) : json(nullptr);
-}
-
-json bandsJson(const std::vector<SieveBand>& bands) {
-  json out = json::array();
-  for (const SieveBand& b : bands)
-    out.push_back({{"upper_mm", b.upper_mm},
-                   {"lower_mm", b.lower_mm},
-                   {"retained_pct", b.fraction_pct},
-                   {"mass_g", 1e3 * b.mass_kg},
-                   {"particles", b.count},
-                   {"particle_mass_g", 1e3 * b.particleMass_kg}});
-  return out;
-}
-
-json volumetricsJson(const Volumetrics& v) {
-  return {{"coarse_aggregate_pct", v.coarse_pct},
-          {"fine_aggregate_pct", v.fine_pct},
-          {"effective_binder_pct", v.binder_pct},
-          {"air_voids_pct", v.airVoids_pct},
-          {"gmm_pct", v.gmm_pct},
-          {"vma_pct", v.vma_pct},
-          {"vfa_pct", v.vfa_pct}};
-}
-
-// Volumetrics of a specimen from the volume of its particles (eq. 4-1).
-Volumetrics specimenVolumetrics(const MixDesign& d, const SpecimenParticles& p, double volume) {
-  double particles = 0.0;
-  for (double di : p.diameters_m) particles += kPi / 6.0 * di * di * di;
-  return volumetricsFromCoarseFraction(d, particles / volume);
-}
-
-json buildReport(const Mix& mix, const std::string& file) {
-  const MixDesign& d = mix.design;
-  const SpecificGravities g = specificGravities(d);
-  json report;
-  report["file"] = file;
-  report["name"] = mix.name;
-  report["design"] = {{"binder_content_pct", d.binderContent_pct},
-                      {"gsb", d.gsb},
-                      {"gb", d.gb},
-                      {"gmm", g.gmm},
-                      {"gmm_computed", g.gmmComputed},
-                      {"gse", g.gse},
-                      {"absorbed_binder_pct", g.absorbedBinder_pct},
-                      {"effective_binder_pct", g.effectiveBinder_pct},
-                      {"cutoff_mm", d.cutoff_mm},
-                      {"maximum_size_mm", d.gradation.maximumSize_mm()},
-                      {"particle_density_kg_m3", d.particleDensity_kg_m3}};
-  json gradation = json::array();
-  for (std::size_t i = 0; i < d.gradation.sieves_mm().size(); ++i)
-    gradation.push_back(
-        {{"sieve_mm", d.gradation.sieves_mm()[i]}, {"passing_pct", d.gradation.passing_pct()[i]}});
-  report["gradation"] = gradation;
-  const BaileyRatios b = baileyRatios(d.gradation);
-  report["bailey"] = {{"nmps_mm", b.sieves.nmps_mm},
-                      {"half_sieve_mm", b.sieves.half_mm},
-                      {"pcs_mm", b.sieves.pcs_mm},
-                      {"scs_mm", b.sieves.scs_mm},
-                      {"tcs_mm", b.sieves.tcs_mm},
-                      {"ca_ratio", b.ca},
-                      {"fac_ratio", optionalNumber(b.faCoarse)},
-                      {"faf_ratio", optionalNumber(b.faFine)}};
-  const VolumeRatios r = volumeRatios(d);
-  report["volume_ratios"] = {{"fine_to_coarse", r.fineToCoarse},
-                             {"binder_to_coarse", r.binderToCoarse}};
-
-  if (mix.specimen) {
-    const SpecimenTarget& s = *mix.specimen;
-    const SpecimenParticles p = specimenParticles(d, s);
-    json spec = {{"shape", s.shape == SpecimenShape::Cylinder ? "cylinder" : "box"},
-                 {"mix_mass_g", 1e3 * p.mixMass_kg},
-                 {"aggregate_mass_g", 1e3 * p.aggregateMass_kg},
-                 {"coarse_mass_g", 1e3 * p.coarseMass_kg},
-                 {"particles", p.diameters_m.size()},
-                 {"bands", bandsJson(p.bands)}};
-    if (s.shape == SpecimenShape::Cylinder) {
-      spec["diameter_mm"] = 1e3 * s.diameter_m;
-    } else {
-      spec["length_mm"] = 1e3 * s.length_m;
-      spec["width_mm"] = 1e3 * s.width_m;
-    }
-    if (s.height_m) {
-      spec["height_mm"] = 1e3 * *s.height_m;
-      spec["volumetrics"] =
-          volumetricsJson(specimenVolumetrics(d, p, crossSectionArea_m2(s) * *s.height_m));
-    }
-    report["specimen"] = spec;
-  }
-
-  // The cut-off study: the same mix in a 150 mm × 115 mm specimen at the target air voids.
-  SpecimenTarget study;
-  study.diameter_m = kStudyDiameter_m;
-  study.height_m = kStudyHeight_m;
-  study.airVoids_pct = mix.specimen && mix.specimen->height_m ? mix.specimen->airVoids_pct : 4.0;
-  json cutoffs = json::array();
-  for (double cutoff : kStudyCutoffs_mm) {
-    if (!d.gradation.covers(cutoff) || cutoff >= d.gradation.maximumSize_mm()) continue;
-    MixDesign at = d;
-    at.cutoff_mm = cutoff;
-    const SpecimenParticles p = specimenParticles(at, study);
-    const VolumeRatios ratios = volumeRatios(at);
-    const Volumetrics v = specimenVolumetrics(at, p, crossSectionArea_m2(study) * kStudyHeight_m);
-    cutoffs.push_back({{"cutoff_mm", cutoff},
-                       {"particles", p.diameters_m.size()},
-                       {"coarse_mass_g", 1e3 * p.coarseMass_kg},
-                       {"fine_to_coarse", ratios.fineToCoarse},
-                       {"binder_to_coarse", ratios.binderToCoarse},
-                       {"coarse_aggregate_pct", v.coarse_pct},
-                       {"air_voids_pct", v.airVoids_pct}});
-  }
-  report["cutoff_study"] = {{"diameter_mm", 1e3 * kStudyDiameter_m},
-                            {"height_mm", 1e3 * kStudyHeight_m},
-                            {"air_voids_pct", study.airVoids_pct},
-                            {"mix_mass_g", 1e3 * specimenMixMass_kg(d, study)},
-                            {"cutoffs", cutoffs}};
-  return report;
-}
-
 std::string ratio(const json& v) {
   return v.is_null() ? "n/a" : fmt::format("{:.3f}", v.get<double>());
+}
+
+// A number of the report, or "n/a" where it is null (not computed).
+std::string number(const json& v, const char* format) {
+  return v.is_null() ? "n/a" : fmt::format(fmt::runtime(format), v.get<double>());
+}
+
+std::string verdict(const json& ok) {
+  return ok.is_null() ? "" : ok.get<bool>() ? " ok" : " NOT MET";
+}
+
+void printSuperpave(const json& m) {
+  fmt::print(
+      "AASHTO M 323: nominal maximum aggregate size {} mm (Bailey NMPS {} mm); at the design "
+      "{} % air voids:\n",
+      m["nmas_mm"].get<double>(), m["bailey_nmps_mm"].get<double>(),
+      m["design_air_voids_pct"].get<double>());
+  fmt::print("  VMA {} % (minimum {} %){}\n", number(m["vma_pct"], "{:.1f}"),
+             number(m["vma_min_pct"], "{:.1f}"), verdict(m["vma_ok"]));
+  fmt::print("  VFA {} %:", number(m["vfa_pct"], "{:.1f}"));
+  for (const json& range : m["vfa_ranges"])
+    fmt::print(" {:g}-{:g} % for {}{};", range["min_pct"].get<double>(),
+               range["max_pct"].get<double>(), range["traffic"].get<std::string>(),
+               verdict(range["ok"]));
+  fmt::print("\n  dust proportion P_0.075/P_be {} (range {:g}-{:g}){}\n",
+             number(m["dust_proportion"], "{:.2f}"), m["dust_proportion_range"][0].get<double>(),
+             m["dust_proportion_range"][1].get<double>(), verdict(m["dust_proportion_ok"]));
+  for (const json& what : m["not_computed"])
+    fmt::print("  not computed: {}\n", what.get<std::string>());
 }
 
 void printReport(const json& r) {
   const json& d = r["design"];
   fmt::print("Mix: {}\nFile: {}\n\n", r["name"].get<std::string>(), r["file"].get<std::string>());
-  fmt::print("Binder content {:.2f} % of mix; G_sb {:.3f}; G_b {:.3f}\n",
-             d["binder_content_pct"].get<double>(), d["gsb"].get<double>(), d["gb"].get<double>());
+  for (const json& note : r["notes"]) fmt::print("Note: {}\n", note.get<std::string>());
+  if (!r["notes"].empty()) fmt::print("\n");
+  fmt::print("Binder content {:.2f} % of mix; G_sb {}; G_b {:.3f}\n",
+             d["binder_content_pct"].get<double>(),
+             d["gsb"].is_null()
+                 ? fmt::format("unknown (taken = G_se {:.3f})", d["gsb_assumed"].get<double>())
+                 : fmt::format("{:.3f}", d["gsb"].get<double>()),
+             d["gb"].get<double>());
+  const char* gmmSource = !d["gmm_computed"].get<bool>() ? "given"
+                          : d["gse_given"].get<bool>()   ? "computed from the given G_se"
+                                                         : "computed, assuming no binder "
+                                                           "absorption: G_se = G_sb";
   fmt::print(
-      "G_mm {:.4f} ({}); G_se {:.4f}; absorbed binder {:.2f} % of aggregate; effective "
-      "binder {:.2f} % of mix\n",
-      d["gmm"].get<double>(),
-      d["gmm_computed"].get<bool>() ? "computed, assuming no binder absorption: G_se = G_sb"
-                                    : "given",
-      d["gse"].get<double>(), d["absorbed_binder_pct"].get<double>(),
-      d["effective_binder_pct"].get<double>());
+      "G_mm {:.4f} ({}); G_se {:.4f}; absorbed binder {} % of aggregate; effective binder {} "
+      "% of mix\n",
+      d["gmm"].get<double>(), gmmSource, d["gse"].get<double>(),
+      number(d["absorbed_binder_pct"], "{:.2f}"), number(d["effective_binder_pct"], "{:.2f}"));
   fmt::print("Maximum size {} mm; cut-off {} mm; particle density {:.0f} kg/m3\n\n",
              d["maximum_size_mm"].get<double>(), d["cutoff_mm"].get<double>(),
              d["particle_density_kg_m3"].get<double>());
@@ -178,6 +90,7 @@ void printReport(const json& r) {
              b["pcs_mm"].get<double>(), b["scs_mm"].get<double>(), b["tcs_mm"].get<double>());
   fmt::print("        CA {}   FAc {}   FAf {}\n", ratio(b["ca_ratio"]), ratio(b["fac_ratio"]),
              ratio(b["faf_ratio"]));
+  printSuperpave(r["superpave"]);
   fmt::print("Volume ratios to coarse aggregate (eq. 4-1): fine {:.4f}, effective binder {:.4f}\n",
              r["volume_ratios"]["fine_to_coarse"].get<double>(),
              r["volume_ratios"]["binder_to_coarse"].get<double>());
@@ -199,11 +112,13 @@ void printReport(const json& r) {
       const json& v = s["volumetrics"];
       fmt::print(
           "At {} mm: CA {:.2f} %, FA {:.2f} %, binder {:.2f} %, air voids {:.2f} %, "
-          "%Gmm {:.2f}, VMA {:.2f} %, VFA {:.2f} %\n",
+          "%Gmm {:.2f}, VMA {} %, VFA {} %\n",
           s["height_mm"].get<double>(), v["coarse_aggregate_pct"].get<double>(),
           v["fine_aggregate_pct"].get<double>(), v["effective_binder_pct"].get<double>(),
-          v["air_voids_pct"].get<double>(), v["gmm_pct"].get<double>(), v["vma_pct"].get<double>(),
-          v["vfa_pct"].get<double>());
+          v["air_voids_pct"].get<double>(), v["gmm_pct"].get<double>(),
+          number(v["vma_pct"], "{:.2f}"), number(v["vfa_pct"], "{:.2f}"));
+      if (!s["air_voids_note"].get<std::string>().empty())
+        fmt::print("Note: {}\n", s["air_voids_note"].get<std::string>());
     }
   }
   const json& c = r["cutoff_study"];
@@ -233,7 +148,7 @@ void addMixCommand(CLI::App& root, CommandRunner& runner) {
   cmd->add_flag("--json", *asJson, "print the report as JSON");
   cmd->callback([&runner, file, asJson] {
     runner = [file, asJson]() -> ExitCode {
-      const json report = buildReport(readMixFile(*file), *file);
+      const json report = mixReport(readMixFile(*file), *file);
       if (*asJson)
         fmt::print("{}\n", report.dump(2));
       else

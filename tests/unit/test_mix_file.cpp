@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "hmadem/core/error.hpp"
@@ -92,7 +93,7 @@ air_voids_pct = 4
 
 // Parses kGood with `from` replaced by `to`, expecting an InputError on `key` at `line`.
 void expectRejected(const std::string& from, const std::string& to, const std::string& key,
-                    int line) {
+                    std::optional<int> line) {
   std::string text = kGood;
   const auto at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from;
@@ -123,13 +124,69 @@ TEST(MixFile, BadInputsNameKeyAndLine) {
   expectRejected("cutoff_mm = 2.36", "cutoff_mm = 25", "mix.cutoff_mm", 4);
   expectRejected("[100, 95, 68, 42, 26, 4]", "[100, 95, 68, 70, 26, 4]",
                  "mix.gradation.passing_pct[3]", 7);
-  expectRejected("[100, 95, 68, 42, 26, 4]", "[99, 95, 68, 42, 26, 4]",
+  expectRejected("[100, 95, 68, 42, 26, 4]", "[89, 88, 68, 42, 26, 4]",
                  "mix.gradation.passing_pct[0]", 7);
   expectRejected("diameter_mm = 150", "diameter_mm = 20", "mix.specimen.diameter_mm", 9);
   expectRejected("diameter_mm = 150", "diamter_mm = 150", "mix.specimen.diamter_mm", 9);
-  expectRejected("gsb = 2.65", "gsb = 2.65\ngse = 2.7", "mix.gse", 3);
+  expectRejected("gsb = 2.65", "gsb = 2.65\ngsee = 2.7", "mix.gsee", 3);
+  expectRejected("gsb = 2.65", "gsb = 2.65\ngse = 2.6", "mix.gse", 3);   // G_se < G_sb
+  expectRejected("gsb = 2.65", "gse = 2.70\ngmm = 2.40", "mix.gmm", 3);  // the two disagree
+  expectRejected("gsb = 2.65", "", "mix.gsb", std::nullopt);             // none of gsb, gse, gmm
   expectRejected("gsb = 2.65", "gsb = 2.65\ngmm = 2.3", "mix.gmm", 3);
   expectRejected("air_voids_pct = 4", "mass_g = 4700", "mix.specimen.height_mm", 10);
+}
+
+// Parses kGood with `from` replaced by `to`.
+Mix parseChanged(const std::string& from, const std::string& to) {
+  std::string text = kGood;
+  text.replace(text.find(from), from.size(), to);
+  return parseMix(toml::parse(text), "test.toml", "mix");
+}
+
+TEST(MixFile, BinderContentAsAFractionPointsAtThePercentKey) {
+  // 0.058 was read as 0.058 % and then blamed on G_mm (issue 15).
+  try {
+    parseChanged("binder_content_pct = 5.1", "binder_content_pct = 0.058\ngmm = 2.45");
+    ADD_FAILURE() << "a fraction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.context().key, "mix.binder_content_pct") << e.what();
+    EXPECT_NE(std::string(e.what()).find("write 5.8"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MixFile, LargestSievePassingNearlyAllIsCompletedWithANote) {
+  // A plant mix: 99.8 % on the largest sieve (25 mm here). The next standard sieve, 37.5 mm, is
+  // added at 100 %, which makes it the maximum size; the listed sieves keep their percentages.
+  EXPECT_TRUE(parseMix(toml::parse(kGood), "test.toml", "mix").notes.empty());
+  const Mix plant = parseChanged("[100, 95, 68, 42, 26, 4]", "[99.8, 95, 68, 42, 26, 4]");
+  ASSERT_EQ(plant.notes.size(), 1u);
+  EXPECT_NE(plant.notes[0].find("99.8"), std::string::npos) << plant.notes[0];
+  EXPECT_NE(plant.notes[0].find("37.5 mm"), std::string::npos) << plant.notes[0];
+  EXPECT_DOUBLE_EQ(plant.design.gradation.sieves_mm().front(), 37.5);
+  EXPECT_DOUBLE_EQ(plant.design.gradation.maximumSize_mm(), 37.5);
+  EXPECT_DOUBLE_EQ(plant.design.gradation.percentPassing(25.0), 99.8);
+}
+
+TEST(MixFile, EffectiveGravityWithoutBulkGravity) {
+  // G_se as a mix design report gives it, G_sb unknown: G_sb is taken = G_se, G_mm follows from
+  // G_se (AI MS-2: 100 / (P_s/G_se + P_b/G_b)), and a note says what cannot be computed.
+  const Mix mix = parseChanged("gsb = 2.65", "gse = 2.70");
+  EXPECT_FALSE(mix.design.gsbKnown);
+  EXPECT_DOUBLE_EQ(mix.design.gsb, 2.70);
+  const SpecificGravities g = specificGravities(mix.design);
+  EXPECT_NEAR(g.gmm, 100.0 / (94.9 / 2.70 + 5.1 / 1.03), 1e-12);
+  EXPECT_NEAR(g.absorbedBinder_pct, 0.0, 1e-12);
+  ASSERT_EQ(mix.notes.size(), 1u);
+  EXPECT_NE(mix.notes[0].find("VMA"), std::string::npos) << mix.notes[0];
+  // G_mm alone gives the same G_se back.
+  const Mix fromGmm = parseChanged("gsb = 2.65", "gmm = 2.4988");
+  EXPECT_NEAR(*fromGmm.design.gse, 94.9 / (100.0 / 2.4988 - 5.1 / 1.03), 1e-12);
+  EXPECT_FALSE(fromGmm.design.gsbKnown);
+  // With G_sb known, a given G_se sets the absorption: P_ba = 100·G_b(G_se − G_sb)/(G_sb·G_se).
+  const Mix both = parseChanged("gsb = 2.65", "gsb = 2.65\ngse = 2.70");
+  EXPECT_TRUE(both.design.gsbKnown);
+  EXPECT_NEAR(specificGravities(both.design).absorbedBinder_pct,
+              100.0 * 1.03 * (2.70 - 2.65) / (2.65 * 2.70), 1e-12);
 }
 
 TEST(MixFile, TargetCaRatioReshapesTheGradation) {

@@ -41,6 +41,27 @@ TEST(MixGradation, RejectsBadGradations) {
   EXPECT_EQ(bad->key, "passing_pct");
 }
 
+TEST(MixGradation, NearlyAllPassingLargestSieveGetsTheNextStandardSieve) {
+  // 99.8 % through 19 mm: 25 mm (the next standard sieve) is put in front at 100 %.
+  std::vector<double> sieves{19, 12.5, 4.75}, passing{99.8, 80, 40};
+  const auto note = completeLargestSieve(sieves, passing);
+  ASSERT_TRUE(note.has_value());
+  EXPECT_EQ(sieves, (std::vector<double>{25, 19, 12.5, 4.75}));
+  EXPECT_EQ(passing, (std::vector<double>{100, 99.8, 80, 40}));
+  EXPECT_FALSE(checkGradation(sieves, passing).has_value());
+  // A sieve that is not standard (20 mm) gets the smallest standard one above it, 25 mm.
+  std::vector<double> odd{20, 4.75}, oddPassing{95, 40};
+  ASSERT_TRUE(completeLargestSieve(odd, oddPassing).has_value());
+  EXPECT_DOUBLE_EQ(odd.front(), 25.0);
+  // Nothing to do at 100 %; below 90 % a size is missing from the analysis, not a grain or two;
+  // above 75 mm there is no larger standard sieve. These stay as they are for checkGradation.
+  for (auto [s, p] : {std::pair<double, double>{19, 100}, {19, 89.9}, {75, 99}}) {
+    std::vector<double> ss{s, 4.75}, ps{p, 30};
+    EXPECT_FALSE(completeLargestSieve(ss, ps).has_value()) << s << " mm at " << p << " %";
+    EXPECT_EQ(ss.size(), 2u);
+  }
+}
+
 TEST(MixBailey, HandWorkedNineteenMillimetre) {
   // By hand: cumulative retained 0 % on 25, 5 % on 19, 20 % on 12.5 mm → the first sieve
   // retaining more than 10 % is 12.5, so NMPS = 19 mm. Half sieve 9.5 (P = 68); PCS nearest

@@ -44,9 +44,29 @@ std::optional<GradationProblem> checkGradation(const std::vector<double>& sieves
                               fmt::format("<= {:g} (the sieve above)", passing_pct[i - 1])};
   }
   if (passing_pct.front() != 100.0)
-    return GradationProblem{0, "passing_pct", "the largest sieve must pass all the aggregate",
-                            "100"};
+    return GradationProblem{
+        0, "passing_pct", "the largest sieve must pass all the aggregate",
+        fmt::format("100, or at least {:g} with a larger standard sieve to add (then added at 100)",
+                    kNearlyAllPassing_pct)};
   return std::nullopt;
+}
+
+std::optional<std::string> completeLargestSieve(std::vector<double>& sieves_mm,
+                                                std::vector<double>& passing_pct) {
+  if (sieves_mm.empty() || passing_pct.empty()) return std::nullopt;
+  const double largest = sieves_mm.front(), passing = passing_pct.front();
+  if (!(passing < 100.0 && passing >= kNearlyAllPassing_pct)) return std::nullopt;
+  // The smallest standard sieve coarser than the largest one listed.
+  double next = 0.0;
+  for (double sieve : standardSieves_mm())
+    if (sieve > largest * (1.0 + kSameSieve)) next = sieve;
+  if (next == 0.0) return std::nullopt;
+  sieves_mm.insert(sieves_mm.begin(), next);
+  passing_pct.insert(passing_pct.begin(), 100.0);
+  return fmt::format(
+      "the largest sieve, {:g} mm, passes {:g} % (not all the aggregate): the next larger "
+      "standard sieve, {:g} mm, is taken to pass 100 %, so the maximum size is {:g} mm",
+      largest, passing, next, next);
 }
 
 Gradation::Gradation(std::vector<double> sieves_mm, std::vector<double> passing_pct)

@@ -33,6 +33,15 @@ struct GradationProblem {
 std::optional<GradationProblem> checkGradation(const std::vector<double>& sieves_mm,
                                                const std::vector<double>& passing_pct);
 
+// Laboratory data whose largest sieve passes a little less than 100 % (a plant mix with 99.8 %
+// on the 19 mm sieve): the next larger standard sieve passes all of it, so it is put in front
+// with 100 % and the note saying so is returned. Only when the largest sieve passes at least
+// kNearlyAllPassing_pct (less means the sieve analysis misses a size, not a grain or two) and a
+// larger standard sieve exists; otherwise nothing changes and checkGradation reports it.
+inline constexpr double kNearlyAllPassing_pct = 90.0;
+std::optional<std::string> completeLargestSieve(std::vector<double>& sieves_mm,
+                                                std::vector<double>& passing_pct);
+
 class Gradation {
  public:
   Gradation() = default;

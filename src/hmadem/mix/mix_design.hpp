@@ -19,7 +19,11 @@ struct MixDesign {
   double gsb = 2.65;               // bulk specific gravity of the aggregate (coarse and fine)
   double gb = 1.03;                // specific gravity of the binder
   std::optional<double> gmm;       // theoretical maximum specific gravity; computed when absent
-  double cutoff_mm = 2.36;         // sieve below which aggregate is mastic, not particles
+  std::optional<double> gse;       // effective specific gravity of the aggregate, when given
+  // False when the mix design gave G_se or G_mm but no G_sb: gsb is then set to G_se (no
+  // absorbed binder) and VMA, VFA, absorption and the dust proportion cannot be computed.
+  bool gsbKnown = true;
+  double cutoff_mm = 2.36;  // sieve below which aggregate is mastic, not particles
   // Density given to simulated particles, kg/m³; their sizes and counts come from the aggregate
   // bulk volume (mass / (G_sb·ρ_w)) regardless, so that V_CA in eq. 4-1 is the aggregate's.
   double particleDensity_kg_m3 = 2.65 * kWaterDensity_kg_m3;

@@ -47,6 +47,9 @@ void checkKeys(const toml::table& table, const std::string& section,
   }
 }
 
+// G_mm and G_se agree when G_se gives G_mm to this (reports round G_mm to three decimals).
+constexpr double kGravityTolerance = 0.003;
+
 struct Bounds {
   double min, max;
   bool minInclusive, maxInclusive;
@@ -122,17 +125,26 @@ const toml::table* subTable(const toml::table& t, std::string_view key, const So
   return node->as_table();
 }
 
-Gradation readGradation(const toml::table& t, const Source& src) {
+Gradation readGradation(const toml::table& t, const Source& src, std::vector<std::string>& notes) {
   checkKeys(t, "gradation.", {"sieves_mm", "passing_pct", "target_ca_ratio"}, src);
   std::vector<const toml::node*> sieveNodes, passingNodes;
   auto sieves =
       requiredNumbers(t, "gradation.", "sieves_mm", {0, 200, false, true}, src, sieveNodes);
   auto passing =
       requiredNumbers(t, "gradation.", "passing_pct", {0, 100, true, true}, src, passingNodes);
+  std::size_t added = 0;  // sieves put in front of the file's own (completeLargestSieve)
+  if (sieves.size() == passing.size()) {
+    if (auto note = completeLargestSieve(sieves, passing)) {
+      notes.push_back(std::move(*note));
+      added = 1;
+    }
+  }
   if (const auto bad = checkGradation(sieves, passing)) {
     const auto& nodes = bad->key == "sieves_mm" ? sieveNodes : passingNodes;
-    const toml::node* at = bad->index < nodes.size() ? nodes[bad->index] : t.get(bad->key);
-    src.fail("gradation." + bad->key + "[" + std::to_string(bad->index) + "]", at, bad->problem,
+    // An added sieve has no line of its own: its problems are the file's first entry's.
+    const std::size_t index = bad->index >= added ? bad->index - added : 0;
+    const toml::node* at = index < nodes.size() ? nodes[index] : t.get(bad->key);
+    src.fail("gradation." + bad->key + "[" + std::to_string(index) + "]", at, bad->problem,
              bad->expected);
   }
   Gradation gradation(std::move(sieves), std::move(passing));
@@ -196,12 +208,51 @@ SpecimenTarget readSpecimen(const toml::table& t, double maxSize_mm, const Sourc
   return s;
 }
 
+// G_sb, G_se and G_mm as mix design reports give them: G_sb with or without G_mm (and G_se), or,
+// where G_sb is unknown, G_se or G_mm; then G_sb is taken equal to G_se (no absorbed binder).
+// Returns the note to report when G_sb had to be assumed, empty otherwise.
+std::string readSpecificGravities(const toml::table& table, MixDesign& d, const Source& src) {
+  const Bounds gravity{1.0, 5.0, false, true};
+  const auto gsb = optionalNumber(table, "", "gsb", gravity, src);
+  d.gse = optionalNumber(table, "", "gse", gravity, src);
+  d.gmm = optionalNumber(table, "", "gmm", gravity, src);
+  const double ps = 100.0 - d.binderContent_pct, pb = d.binderContent_pct;
+  if (d.gmm && 100.0 / *d.gmm <= pb / d.gb)
+    src.fail("gmm", table.get("gmm"), "G_mm too high for the binder content and G_b",
+             "< " + Bounds::fmtNumber(100.0 * d.gb / pb));
+  if (d.gse && d.gmm) {
+    const double gmmFromGse = 100.0 / (ps / *d.gse + pb / d.gb);
+    if (std::abs(gmmFromGse - *d.gmm) > kGravityTolerance)
+      src.fail("gmm", table.get("gmm"),
+               "gmm " + Bounds::fmtNumber(*d.gmm) + " and gse " + Bounds::fmtNumber(*d.gse) +
+                   " disagree: G_se " + Bounds::fmtNumber(*d.gse) + " gives G_mm " +
+                   Bounds::fmtNumber(std::round(gmmFromGse * 1e4) / 1e4) + " at P_b " +
+                   Bounds::fmtNumber(pb) + " % and G_b " + Bounds::fmtNumber(d.gb),
+               "G_mm within " + Bounds::fmtNumber(kGravityTolerance) +
+                   " of 100/(P_s/G_se + P_b/G_b), or only one of gse and gmm");
+  }
+  if (gsb) {
+    d.gsb = *gsb;
+    return {};
+  }
+  if (!d.gse && !d.gmm)
+    src.fail("gsb", &table, "missing key",
+             "gsb in (1, 5]; where G_sb is unknown, gse or gmm (then no absorption is assumed)");
+  d.gsbKnown = false;
+  if (!d.gse) d.gse = ps / (100.0 / *d.gmm - pb / d.gb);
+  d.gsb = *d.gse;
+  return "G_sb not given: the aggregate's bulk specific gravity is taken equal to G_se " +
+         Bounds::fmtNumber(std::round(*d.gse * 1e4) / 1e4) +
+         " (no absorbed binder), which sets the particles' volume; VMA, VFA, the absorbed and "
+         "effective binder and the dust proportion need G_sb and are not computed (add gsb)";
+}
+
 }  // namespace
 
 Mix parseMix(const toml::table& table, const std::string& file, const std::string& prefix) {
   Source src{file, prefix.empty() || prefix.back() == '.' ? prefix : prefix + "."};
   checkKeys(table, "",
-            {"name", "binder_content_pct", "gsb", "gb", "gmm", "cutoff_mm",
+            {"name", "binder_content_pct", "gsb", "gse", "gb", "gmm", "cutoff_mm",
              "particle_density_kg_m3", "gradation", "specimen"},
             src);
   Mix mix;
@@ -210,11 +261,18 @@ Mix parseMix(const toml::table& table, const std::string& file, const std::strin
     mix.name = *name->value<std::string>();
   }
   MixDesign& d = mix.design;
-  d.gradation = readGradation(*subTable(table, "gradation", src, true), src);
+  d.gradation = readGradation(*subTable(table, "gradation", src, true), src, mix.notes);
   d.binderContent_pct = requiredNumber(table, "", "binder_content_pct", {0, 15, true, true}, src);
-  d.gsb = requiredNumber(table, "", "gsb", {1.0, 5.0, false, true}, src);
+  if (d.binderContent_pct > 0.0 && d.binderContent_pct < 1.0)
+    src.fail("binder_content_pct", table.get("binder_content_pct"),
+             "value " + Bounds::fmtNumber(d.binderContent_pct) +
+                 " looks like a fraction: binder_content_pct is in percent of the mix mass "
+                 "(write " +
+                 Bounds::fmtNumber(100.0 * d.binderContent_pct) + ")",
+             "in [1, 15] % (hot-mix asphalt has 3 to 10 %)");
   d.gb = requiredNumber(table, "", "gb", {0.8, 1.5, true, true}, src);
-  d.gmm = optionalNumber(table, "", "gmm", {1.0, 5.0, false, true}, src);
+  if (std::string note = readSpecificGravities(table, d, src); !note.empty())
+    mix.notes.push_back(std::move(note));
   const Gradation& g = d.gradation;
   const std::string inside = "in [" + Bounds::fmtNumber(g.smallestSieve_mm()) + ", " +
                              Bounds::fmtNumber(g.maximumSize_mm()) + ") mm (inside the gradation)";
@@ -225,9 +283,12 @@ Mix parseMix(const toml::table& table, const std::string& file, const std::strin
       optionalNumber(table, "", "particle_density_kg_m3", {100, 20000, true, true}, src)
           .value_or(d.gsb * kWaterDensity_kg_m3);
   try {
-    specificGravities(d);  // a G_mm below the no-absorption value is rejected here
+    specificGravities(d);  // a G_mm or G_se below the no-absorption value is rejected here
   } catch (const InputError& e) {
-    src.fail("gmm", table.get("gmm"), "G_mm implies G_se < G_sb (negative absorption)",
+    const std::string& key = e.context().key;
+    src.fail(key, table.get(key),
+             (key == "gse" ? "G_se" : "G_mm implies G_se") + std::string(" < G_sb ") +
+                 Bounds::fmtNumber(d.gsb) + " (negative absorption)",
              e.context().expected);
   }
   if (const toml::table* specimen = subTable(table, "specimen", src, false))

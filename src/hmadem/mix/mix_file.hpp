@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -18,6 +19,9 @@ struct Mix {
   std::string name;  // free text, "" when not given
   MixDesign design;
   std::optional<SpecimenTarget> specimen;  // absent when the table has no [specimen]
+  // What the reader assumed to accept laboratory data as it is (a largest sieve passing 99.8 %,
+  // G_se without G_sb), one sentence each, for the report and the run's log.
+  std::vector<std::string> notes;
 };
 
 // Reads a mix table. `file` names the source in messages; `prefix` is put before every key in

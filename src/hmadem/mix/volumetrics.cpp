@@ -10,7 +10,16 @@ SpecificGravities specificGravities(const MixDesign& mix) {
   const double pb = mix.binderContent_pct;
   const double ps = 100.0 - pb;
   SpecificGravities g;
-  if (!mix.gmm) {
+  if (mix.gse) {
+    // G_se as a mix design report gives it: G_mm follows (AI MS-2) unless given too.
+    g.gse = *mix.gse;
+    g.gmm = mix.gmm.value_or(100.0 / (ps / g.gse + pb / mix.gb));
+    g.gmmComputed = !mix.gmm;
+    if (!(g.gse >= mix.gsb * (1.0 - 1e-9)))
+      throw InputError(
+          InputErrorContext{"", "gse", std::nullopt, ">= G_sb " + std::to_string(mix.gsb)},
+          "G_se below G_sb (negative absorption)");
+  } else if (!mix.gmm) {
     g.gse = mix.gsb;
     g.gmm = 100.0 / (ps / g.gse + pb / mix.gb);
     g.gmmComputed = true;

@@ -34,7 +34,8 @@ struct SpecificGravities {
   bool gmmComputed = false;          // true when G_mm came from the no-absorption assumption
 };
 
-// Throws InputError (key "gmm") when a given G_mm implies G_se < G_sb (negative absorption).
+//   G_se given  → G_mm = 100 / (P_s/G_se + P_b/G_b) unless given too; absorption as above.
+// Throws InputError (key "gmm" or "gse") when G_se < G_sb (negative absorption).
 SpecificGravities specificGravities(const MixDesign& mix);
 VolumeRatios volumeRatios(const MixDesign& mix);
 
