@@ -134,7 +134,24 @@ void addVerifyContactCommand(CLI::App& root, CommandRunner& runner) {
   cmd->add_option("--Ck", c.kelvinViscosity, "Kelvin dashpot C_k, N·s/m")->required();
   auto& r = o->request;
   addOptional(cmd, "--overlap", r.overlap_m, "relaxation: fixed overlap, m (default 1e-3 R)");
-  addOptional(cmd, "--force", r.force_N, "creep: fixed force, N (default K_m·1e-3 R)");
+  // --force is the creep force (checks rely on the name); a user who types it to overwrite gets
+  // told what it is and where overwriting is (issue 15), not "1 required FLOAT missing".
+  cmd->add_option_function<std::string>(
+         "--force",
+         [&r](const std::string& text) {
+           double value = 0.0;
+           if (text.empty() || !CLI::detail::lexical_cast(text, value)) {
+             throw CLI::ValidationError(
+                 "--force", "is the creep force in newtons (e.g. --force 0.01), not '" + text +
+                                "'; to replace an existing verify.csv / summary.json, use "
+                                "--overwrite");
+           }
+           r.force_N = value;
+         },
+         "creep: fixed force, N (default K_m·1e-3 R); to replace an existing output, use "
+         "--overwrite")
+      ->expected(0, 1)
+      ->type_name("NEWTONS");
   addOptional(cmd, "--amplitude", r.amplitude_N, "sinusoid: force amplitude, N");
   addOptional(cmd, "--frequency", r.frequency_Hz, "sinusoid: frequency, Hz");
   addOptional(cmd, "--preload", r.preload_N, "sinusoid: static preload, N (default 2 × amplitude)");

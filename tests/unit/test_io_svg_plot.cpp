@@ -66,5 +66,25 @@ TEST(SvgChart, SeriesPointsAndLegend) {
   }
 }
 
+TEST(SvgChart, LongLegendNamesStayInsideThePicture) {
+  // voids.svg cut off "lateral (regions, centre to wall)" (issue 15): every legend text must end
+  // inside the picture's width, at a generous 8 px per character of the 13 px font.
+  SvgChart chart;
+  chart.xAxis("x").yAxis("y");
+  const std::string longName = "lateral (regions, centre to wall), a long legend entry";
+  chart.addLine("vertical (layers, bottom to top)", {0.0, 1.0}, {1.0, 2.0});
+  chart.addLine(longName, {0.0, 1.0}, {2.0, 1.0});
+  const std::string svg = chart.svg();
+  const auto at = svg.find(">" + longName + "<");
+  ASSERT_NE(at, std::string::npos);
+  const auto xAt = svg.rfind("<text x=\"", at);
+  const double textX = std::stod(svg.substr(xAt + 9));
+  const double width = std::stod(svg.substr(svg.find("width=\"") + 7));
+  EXPECT_LE(textX + 8.0 * static_cast<double>(longName.size()), width);
+  EXPECT_EQ(width, chart.width());
+  // The plot area still ends left of the legend.
+  EXPECT_LT(chart.toPixel(1.0, 1.0).first, textX);
+}
+
 }  // namespace
 }  // namespace hmadem::io

@@ -12,7 +12,12 @@ namespace hmadem::io {
 namespace {
 
 // Margins around the plot area, pixels: room for tick labels, axis labels, title and legend.
+// The right margin holds the legend: at least kRight, wider for long series names.
 constexpr double kLeft = 80, kRight = 200, kTop = 50, kBottom = 60;
+// Legend layout: the key starts 15 px right of the plot, its text 26 px further; a character of
+// the 13 px sans-serif font is at most about 8 px wide (capitals and digits ~7.2–8.7 px, mean
+// ~6.5 px), so 8 px per character keeps the longest name inside the picture.
+constexpr double kLegendText = 15 + 26, kCharWidth = 8, kLegendPad = 10;
 // Colour-blind safe palette (Okabe–Ito) and marker shapes, cycled per series.
 const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                 "#E69F00", "#56B4E9", "#000000", "#F0E442"};
@@ -152,10 +157,21 @@ std::pair<double, double> SvgChart::range(const Axis& axis, bool isX) const {
   return {lo - pad, hi + pad};
 }
 
+double SvgChart::rightMargin() const {
+  std::size_t longest = 0;
+  for (const Series& s : series_) longest = std::max(longest, s.name.size());
+  return std::max(kRight, kLegendText + kCharWidth * static_cast<double>(longest) + kLegendPad);
+}
+
+int SvgChart::width() const {
+  // The plot area keeps at least the default share of the picture; a long legend widens it.
+  return std::max(width_, static_cast<int>(std::ceil(rightMargin() + kLeft + 400)));
+}
+
 std::pair<double, double> SvgChart::toPixel(double x, double y) const {
   const auto [x0, x1] = range(x_, true);
   const auto [y0, y1] = range(y_, false);
-  const double plotWidth = width_ - kLeft - kRight, plotHeight = height_ - kTop - kBottom;
+  const double plotWidth = width() - kLeft - rightMargin(), plotHeight = height_ - kTop - kBottom;
   return {kLeft + (transform(x_.scale, x) - x0) / (x1 - x0) * plotWidth,
           kTop + plotHeight - (transform(y_.scale, y) - y0) / (y1 - y0) * plotHeight};
 }
@@ -163,13 +179,13 @@ std::pair<double, double> SvgChart::toPixel(double x, double y) const {
 std::string SvgChart::svg() const {
   const auto [x0, x1] = range(x_, true);
   const auto [y0, y1] = range(y_, false);
-  const double plotWidth = width_ - kLeft - kRight, plotHeight = height_ - kTop - kBottom;
+  const double plotWidth = width() - kLeft - rightMargin(), plotHeight = height_ - kTop - kBottom;
   const double bottom = kTop + plotHeight, right = kLeft + plotWidth;
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"white\"/>\n",
-      width_, height_, width_, height_);
+      width(), height_, width(), height_);
   out +=
       fmt::format("<text x=\"{:.1f}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">{}</text>\n",
                   kLeft + plotWidth / 2, escape(title_));

@@ -45,6 +45,10 @@ class SvgChart {
 
   // Pixel coordinates of a data point inside the chart (for tests and annotations).
   std::pair<double, double> toPixel(double x, double y) const;
+  // Width of the picture: the size asked for, widened so the legend's longest name fits.
+  int width() const;
+  // Room right of the plot for the legend, pixels.
+  double rightMargin() const;
 
  private:
   enum class Style { Line, Dashed, Points };
