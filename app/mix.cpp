@@ -39,8 +39,8 @@ std::string verdict(const json& ok) {
 
 void printSuperpave(const json& m) {
   fmt::print(
-      "AASHTO M 323: nominal maximum aggregate size {} mm (Bailey NMPS {} mm); at the design "
-      "{} % air voids:\n",
+      "AASHTO M 323 (dense-graded mixes; SMA is AASHTO M 325): nominal maximum aggregate size "
+      "{} mm (Bailey NMPS {} mm); at the design {} % air voids:\n",
       m["nmas_mm"].get<double>(), m["bailey_nmps_mm"].get<double>(),
       m["design_air_voids_pct"].get<double>());
   fmt::print("  VMA {} % (minimum {} %){}\n", number(m["vma_pct"], "{:.1f}"),

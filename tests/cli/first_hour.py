@@ -103,7 +103,7 @@ plant = mix.replace("passing_pct = [100.0, 95.0", "passing_pct = [99.8, 95.0")
 r = run("mix", write("plant.toml", plant))
 check(r.returncode == 0, f"a largest sieve passing 99.8 % is accepted ({r.stderr})")
 check("Note: the largest sieve, 25 mm, passes 99.8 %" in r.stdout, "and the report says so")
-check("AASHTO M 323: nominal maximum aggregate size 19 mm" in r.stdout, "M 323 nominal size")
+check("nominal maximum aggregate size 19 mm (Bailey NMPS 19 mm)" in r.stdout, "M 323 nominal size")
 check("VMA" in r.stdout and "dust proportion" in r.stdout, "M 323 criteria")
 r = run("mix", write("fraction.toml", mix.replace("binder_content_pct = 5.1", "binder_content_pct = 0.051")))
 check(r.returncode == 2 and "binder_content_pct" in r.stderr and "write 5.1" in r.stderr,

@@ -131,7 +131,7 @@ TEST(MixFile, BadInputsNameKeyAndLine) {
   expectRejected("gsb = 2.65", "gsb = 2.65\ngsee = 2.7", "mix.gsee", 3);
   expectRejected("gsb = 2.65", "gsb = 2.65\ngse = 2.6", "mix.gse", 3);   // G_se < G_sb
   expectRejected("gsb = 2.65", "gse = 2.70\ngmm = 2.40", "mix.gmm", 3);  // the two disagree
-  expectRejected("gsb = 2.65", "", "mix.gsb", std::nullopt);             // none of gsb, gse, gmm
+  expectRejected("gsb = 2.65", "", "mix.gsb", 1);  // none of gsb, gse, gmm: the table
   expectRejected("gsb = 2.65", "gsb = 2.65\ngmm = 2.3", "mix.gmm", 3);
   expectRejected("air_voids_pct = 4", "mass_g = 4700", "mix.specimen.height_mm", 10);
 }

@@ -100,9 +100,9 @@ TEST(RunEstimate, PlanAndEstimateText) {
             "plan: 900 particles; settle at most 3e+04 steps (settle.max_time_s 1 s / dt 3.3e-05 "
             "s); sgc 1.5e+05 steps");
   // 3000 steps/s: settle at most 10 s, sgc 50 s, 60 s in all.
-  EXPECT_EQ(describeEstimate(plan, 3000.0, 2.04),
-            "estimate: 3e+03 steps/s measured over the first 2.0 s: settle at most 0:10, sgc "
-            "0:50; 1:00 in all at this rate or less");
+  EXPECT_EQ(describeEstimate(plan, 3000.0, 2.04, "settle"),
+            "estimate: 3e+03 steps/s measured over the first 2.0 s of settle: settle at most "
+            "0:10, sgc 0:50; 1:00 in all at this rate or less");
   EXPECT_EQ(clockTime(3723.0), "1:02:03");
   EXPECT_EQ(threadCount(1), "1 thread");
   EXPECT_EQ(threadCount(2), "2 threads");

@@ -28,9 +28,10 @@ std::string describePlan(const RunPlan& plan) {
   return line;
 }
 
-std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s) {
-  std::string line = fmt::format(
-      "estimate: {:.3g} steps/s measured over the first {:.1f} s:", stepsPerSecond, measured_s);
+std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s,
+                             const std::string& stage) {
+  std::string line = fmt::format("estimate: {:.3g} steps/s measured over the first {:.1f} s of {}:",
+                                 stepsPerSecond, measured_s, stage);
   bool anyAtMost = false;
   for (std::size_t i = 0; i < plan.stages.size(); ++i) {
     const StagePlan& s = plan.stages[i];

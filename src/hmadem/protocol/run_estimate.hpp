@@ -28,10 +28,12 @@ std::string clockTime(double seconds);
 // "plan: 2000 particles; settle at most 1.5e+05 steps (max_time_s 3 s / dt 2e-05 s); ..."
 std::string describePlan(const RunPlan& plan);
 
-// "estimate: 3.4e+03 steps/s measured over the first 2.0 s: settle at most 0:44, sgc 5:53; 6:37
-// in all at this rate or less". The rate of the first stage stands for all (contacts grow as the
-// specimen compacts, so a compaction usually runs slower).
-std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s);
+// "estimate: 3.4e+03 steps/s measured over the first 2.0 s of settle: settle at most 0:44, sgc
+// 5:53; 6:37 in all at this rate or less". The rate of the stage measured stands for all the
+// plan's stages; while particles still fall, few contacts make it fast, so a compaction run
+// estimates its compaction again once that has been measured (CompactionOutputs::announcePlan).
+std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double measured_s,
+                             const std::string& stage);
 
 // Seconds of wall time measured before the estimate is printed.
 inline constexpr double kEstimateAfter_s = 2.0;

@@ -83,6 +83,11 @@ void RunOutput::announcePlan(const RunPlan& plan) {
   log_.echo("hmadem: " + text);
 }
 
+void RunOutput::expectSteps(const RunPlan& plan) {
+  plan_ = plan;
+  estimatePending_ = !plan.stages.empty();
+}
+
 void RunOutput::finishWarnings() {
   const std::string line = "warnings: " + warnings_->summaryLine();
   log_.line(line);
@@ -116,7 +121,7 @@ void RunOutput::showProgress(const Scene& scene, const char* stage, double fract
   progress_.update(state);
   if (estimatePending_ && wallSeconds >= kEstimateAfter_s && state.steps_per_second > 0.0) {
     estimatePending_ = false;
-    const std::string text = describeEstimate(plan_, state.steps_per_second, wallSeconds);
+    const std::string text = describeEstimate(plan_, state.steps_per_second, wallSeconds, state.stage);
     log_.line(text);
     log_.echo("hmadem: " + text);
   }

@@ -55,6 +55,9 @@ class RunOutput {
   // Tells the plan now (log.txt and console); the first showProgress after kEstimateAfter_s of
   // wall time adds the projected time.
   void announcePlan(const RunPlan& plan);
+  // The same without telling the plan: only the estimate, once measured (for the stages of a
+  // plan another RunOutput announced).
+  void expectSteps(const RunPlan& plan);
   // Ends the run's console output: the warnings' one-line summary (to log.txt too).
   void finishWarnings();
   // Writes snapshots/snapshot_NNNN.vtp and specimen_NNNN.csv with an index row.

@@ -147,6 +147,10 @@ void CompactionOutputs::useMix(const SceneDefinition& definition) {
 void CompactionOutputs::announcePlan(const RunPlan& plan) {
   output.log().line(describePlan(plan));
   settle.announcePlan(plan);
+  // The compaction's own rate, once measured, re-estimates what is left.
+  RunPlan rest = plan;
+  rest.stages.erase(rest.stages.begin());
+  output.expectSteps(rest);
 }
 
 int reportInstability(const InstabilityError& error, RunOutput& output,

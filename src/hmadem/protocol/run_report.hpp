@@ -50,7 +50,7 @@ struct CompactionOutputs {
   // the console and log.txt.
   void useMix(const SceneDefinition& definition);
   // The plan in both logs and on the console; the settle stage, which runs first, measures the
-  // rate for the estimate.
+  // rate for the first estimate, the compaction (whose contacts are more) for a second one.
   void announcePlan(const RunPlan& plan);
   RunOutput output;
   RunOutput settle;
