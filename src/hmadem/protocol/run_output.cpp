@@ -67,8 +67,9 @@ void RunOutput::checkDensity(double airVoids_pct, double cycle, std::string_view
               : fmt::format(
                     "the spheres fill {:.3f} of the specimen, and eq. 4-1 adds {:.3f} "
                     "of fine aggregate and {:.3f} of binder per unit of them: the mix "
-                    "ratios do not fit this packing (a coarser cut-off lowers them)",
-                    coarse, fineToCoarse_, binderToCoarse_);
+                    "ratios do not fit this packing (a finer cut-off lowers them), or the "
+                    "contacts let the spheres sink into each other ({})",
+                    coarse, fineToCoarse_, binderToCoarse_, overlapKey_);
   warn("impossible_density", overlap ? overlapKey_ : "mix.cutoff_mm",
        fmt::format("impossible density at cycle {:g}: {:.2f} % of G_mm (air voids {:.2f} %, {}), "
                    "denser than the mix's maximum theoretical density; {}",
@@ -121,7 +122,8 @@ void RunOutput::showProgress(const Scene& scene, const char* stage, double fract
   progress_.update(state);
   if (estimatePending_ && wallSeconds >= kEstimateAfter_s && state.steps_per_second > 0.0) {
     estimatePending_ = false;
-    const std::string text = describeEstimate(plan_, state.steps_per_second, wallSeconds, state.stage);
+    const std::string text =
+        describeEstimate(plan_, state.steps_per_second, wallSeconds, state.stage);
     log_.line(text);
     log_.echo("hmadem: " + text);
   }

@@ -132,7 +132,7 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
   } else {
     output.warn("not_settled", "settle.max_time_s",
                 fmt::format("settle did not reach KE/E_ref < {:.3g} within settle.max_time_s "
-                            "{:.4g} s (now {:.3g}): the compaction starts from a moving packing; "
+                            "{:.4g} s (now {:.3g}): the packing is still moving; "
                             "raise settle.max_time_s or settle.kinetic_energy_ratio",
                             definition.kineticEnergyRatio, definition.maxTime_s,
                             result.kineticEnergyRatio));

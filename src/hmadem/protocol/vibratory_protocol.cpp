@@ -1,5 +1,7 @@
 #include "hmadem/protocol/vibratory_protocol.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +52,12 @@ VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vib
   preload.tolerance = vibratory.preloadTolerance;
   preload.maxTime_s = vibratory.preloadMaxTime_s;
   result.preloaded = preloadServo(sim, servo, preload, result.preload_time_s);
+  if (!result.preloaded) {
+    output.warn("preload_not_reached", "vibratory.preload_max_time_s",
+                fmt::format("the seating servo did not reach {:g} kPa within ±{:g} % in {:g} s",
+                            vibratory.staticPressure_kPa, 100.0 * vibratory.preloadTolerance,
+                            vibratory.preloadMaxTime_s));
+  }
   output.log().print(
       "vibratory: head placed at {:.2f} mm, static pressure {} after {:.3g} s ({:.1f} kPa)",
       units::toMm(top), result.preloaded ? "reached" : "NOT reached", result.preload_time_s,
