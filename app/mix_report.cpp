@@ -125,8 +125,8 @@ std::string airVoidsNote(const MixDesign& d, const SpecimenParticles& p, const S
       v.airVoids_pct, s.airVoids_pct, extraVolume * 1e9, rounding,
       std::abs(rounding - difference) > 0.01
           ? fmt::format("; {:+.2f} points remain unexplained by rounding", difference - rounding)
-          : std::string("; a larger specimen or a coarser cut-off has fewer rounding errors "
-                        "relative to its volume"));
+          : std::string("; a larger specimen or a finer cut-off (smaller particles) rounds "
+                        "less relative to its volume"));
 }
 
 }  // namespace
