@@ -98,6 +98,11 @@ r = run("run", sgc, "-o", "pair", "--set", "sgc.n_ini=30")
 check(r.returncode == 2 and "'sgc.n_ini'" in r.stderr and "n_ini 30 must not exceed n_des 2" in r.stderr,
       f"N_ini above N_des names the pair ({r.stderr})")
 
+# The small gyratory example reads (every key up to [sgc]) without running: its n_des is 8.
+r = run("run", os.path.join(source, "examples/sgc-small.toml"), "-o", "small", "--set", "sgc.n_ini=11")
+check(r.returncode == 2 and "n_ini 11 must not exceed n_des 8" in r.stderr,
+      f"examples/sgc-small.toml reads up to its [sgc] table ({r.stderr})")
+
 # Mix files as laboratories have them.
 plant = mix.replace("passing_pct = [100.0, 95.0", "passing_pct = [99.8, 95.0")
 r = run("mix", write("plant.toml", plant))
