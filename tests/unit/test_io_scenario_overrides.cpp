@@ -96,6 +96,15 @@ TEST(ScenarioOverrides, UnitInAFileStringPointsAtTheKey) {
   EXPECT_EQ(e.context().line, 2);
   EXPECT_NE(std::string(e.what()).find("is already in mm; write 150"), std::string::npos)
       << e.what();
+  // Unquoted, it is broken TOML; the message still says where the unit goes.
+  const InputError broken = inputError([] {
+    ScenarioReader::fromString("[mold]\nshape = \"cylinder\"\ndiameter_mm = 150mm  # wide\n",
+                               "s.toml", {});
+  });
+  EXPECT_EQ(broken.context().line, 3);
+  EXPECT_NE(std::string(broken.what()).find("'diameter_mm' is already in mm; write 150"),
+            std::string::npos)
+      << broken.what();
   // A string that is no number with a unit stays a plain type error.
   ScenarioReader word =
       ScenarioReader::fromString("[mold]\ndiameter_mm = \"wide\"\n", "s.toml", {});

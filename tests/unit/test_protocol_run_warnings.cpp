@@ -102,7 +102,13 @@ TEST(RunEstimate, PlanAndEstimateText) {
   // 3000 steps/s: settle at most 10 s, sgc 50 s, 60 s in all.
   EXPECT_EQ(describeEstimate(plan, 3000.0, 2.04, "settle"),
             "estimate: 3e+03 steps/s measured over the first 2.0 s of settle: settle at most "
-            "0:10, sgc 0:50; 1:00 in all at this rate or less");
+            "0:10, sgc 0:50; 1:00 in all at this rate or less (measured while the particles "
+            "fall: the rest runs slower; the compaction is estimated again once measured)");
+  RunPlan compaction;
+  compaction.stages = {{"sgc", 150000, false, ""}};
+  EXPECT_EQ(describeEstimate(compaction, 3000.0, 2.04, "gyrate"),
+            "estimate: 3e+03 steps/s measured over the first 2.0 s of gyrate: sgc 0:50; 0:50 in "
+            "all at this rate");
   EXPECT_EQ(clockTime(3723.0), "1:02:03");
   EXPECT_EQ(threadCount(1), "1 thread");
   EXPECT_EQ(threadCount(2), "2 threads");

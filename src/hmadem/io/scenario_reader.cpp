@@ -38,6 +38,17 @@ std::string closest(const std::string& value, const std::vector<std::string>& op
   return best;
 }
 
+// Line `line` (1-based) of `text`, empty when there is none.
+std::string lineText(std::string_view text, int line) {
+  std::size_t begin = 0;
+  for (int i = 1; i < line && begin != std::string_view::npos; ++i) {
+    begin = text.find('\n', begin);
+    if (begin != std::string_view::npos) ++begin;
+  }
+  if (begin == std::string_view::npos || begin > text.size()) return {};
+  return std::string(text.substr(begin, text.find('\n', begin) - begin));
+}
+
 }  // namespace
 
 ScenarioReader::ScenarioReader(toml::table root, std::string file)
@@ -57,8 +68,10 @@ ScenarioReader ScenarioReader::fromString(std::string_view text, const std::stri
   try {
     root = toml::parse(text, std::string_view(name));
   } catch (const toml::parse_error& e) {
-    throw InputError({name, "", static_cast<int>(e.source().begin.line), "valid TOML"},
-                     std::string(e.description()));
+    const auto line = static_cast<int>(e.source().begin.line);
+    const auto hint = unitInTomlLineHint(lineText(text, line));
+    throw InputError({name, "", line, hint ? "a number" : "valid TOML"},
+                     std::string(e.description()) + (hint ? "; " + *hint : std::string()));
   }
   ScenarioReader reader(std::move(root), name);
   reader.applyOverrides(overrides);

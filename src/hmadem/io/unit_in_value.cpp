@@ -40,4 +40,11 @@ std::optional<std::string> unitInValueHint(const std::string& key, const std::st
   return hint + "; write " + number;
 }
 
+std::optional<std::string> unitInTomlLineHint(const std::string& line) {
+  static const std::regex kAssignment(R"(^\s*([A-Za-z0-9_.-]+)\s*=\s*([^#]*?)\s*(#.*)?$)");
+  std::smatch match;
+  if (!std::regex_match(line, match, kAssignment)) return std::nullopt;
+  return unitInValueHint(match[1].str(), match[2].str());
+}
+
 }  // namespace hmadem::io

@@ -13,4 +13,8 @@ namespace hmadem::io {
 // write 150". Nothing when `value` is no such thing.
 std::optional<std::string> unitInValueHint(const std::string& key, const std::string& value);
 
+// The same for a line of a TOML file that failed to parse (`diameter_mm = 150mm`, unquoted):
+// the hint when the line is `key = number unit`, nothing otherwise.
+std::optional<std::string> unitInTomlLineHint(const std::string& line);
+
 }  // namespace hmadem::io

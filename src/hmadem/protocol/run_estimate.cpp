@@ -41,6 +41,12 @@ std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double 
   }
   line += fmt::format("; {} in all at this rate{}", clockTime(plan.steps() / stepsPerSecond),
                       anyAtMost ? " or less" : "");
+  if (stage == "settle" && plan.stages.size() > 1) {
+    // Falling particles have few contacts: the first seconds step faster than the rest.
+    line +=
+        " (measured while the particles fall: the rest runs slower; the compaction is "
+        "estimated again once measured)";
+  }
   return line;
 }
 
