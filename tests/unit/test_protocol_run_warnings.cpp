@@ -109,6 +109,11 @@ TEST(RunEstimate, PlanAndEstimateText) {
   EXPECT_EQ(describeEstimate(compaction, 3000.0, 2.04, "gyrate"),
             "estimate: 3e+03 steps/s measured over the first 2.0 s of gyrate: sgc 0:50; 0:50 in "
             "all at this rate");
+  // 10,000 of the 180,000 steps done in 20 s at 500 steps/s: 20 s + 170,000 / 500 = 360 s.
+  EXPECT_DOUBLE_EQ(projectedTotal_s(plan, 10000, 500.0, 20.0), 360.0);
+  EXPECT_DOUBLE_EQ(projectedTotal_s(plan, 200000, 500.0, 20.0), 20.0);  // stages ended early
+  EXPECT_EQ(describeRevision(500.0, 360.0, 20.0, 60.0),
+            "estimate revised: 500 steps/s now: 6:00 in all (5:40 left), not 1:00 as estimated");
   EXPECT_EQ(clockTime(3723.0), "1:02:03");
   EXPECT_EQ(threadCount(1), "1 thread");
   EXPECT_EQ(threadCount(2), "2 threads");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hmadem::protocol {
@@ -48,6 +49,19 @@ std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double 
         "estimated again once measured)";
   }
   return line;
+}
+
+double projectedTotal_s(const RunPlan& plan, double doneSteps, double stepsPerSecond,
+                        double elapsed_s) {
+  return elapsed_s + std::max(0.0, plan.steps() - doneSteps) / stepsPerSecond;
+}
+
+std::string describeRevision(double stepsPerSecond, double total_s, double elapsed_s,
+                             double previousTotal_s) {
+  return fmt::format(
+      "estimate revised: {:.3g} steps/s now: {} in all ({} left), not {} as estimated",
+      stepsPerSecond, clockTime(total_s), clockTime(total_s - elapsed_s),
+      clockTime(previousTotal_s));
 }
 
 }  // namespace hmadem::protocol

@@ -37,5 +37,18 @@ std::string describeEstimate(const RunPlan& plan, double stepsPerSecond, double 
 
 // Seconds of wall time measured before the estimate is printed.
 inline constexpr double kEstimateAfter_s = 2.0;
+// A later projection this many times the last one told is told again ("estimate revised"), at
+// most kEstimateRevisions times a run.
+inline constexpr double kEstimateRevisionFactor = 2.0;
+inline constexpr int kEstimateRevisions = 3;
+
+// Wall seconds the whole plan takes when `doneSteps` of it took `elapsed_s` and the rest runs at
+// `stepsPerSecond`.
+double projectedTotal_s(const RunPlan& plan, double doneSteps, double stepsPerSecond,
+                        double elapsed_s);
+
+// "estimate revised: 1.1e+03 steps/s now: 1:23 in all (1:01 left), not 0:19 as estimated".
+std::string describeRevision(double stepsPerSecond, double total_s, double elapsed_s,
+                             double previousTotal_s);
 
 }  // namespace hmadem::protocol

@@ -120,13 +120,24 @@ void RunOutput::showProgress(const Scene& scene, const char* stage, double fract
   state.steps_per_second =
       wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
   progress_.update(state);
-  if (estimatePending_ && wallSeconds >= kEstimateAfter_s && state.steps_per_second > 0.0) {
+  if (plan_.stages.empty() || wallSeconds < kEstimateAfter_s || !(state.steps_per_second > 0.0))
+    return;
+  const double done = static_cast<double>(scene.step - startStep);
+  const double total = projectedTotal_s(plan_, done, state.steps_per_second, wallSeconds);
+  std::string text;
+  if (estimatePending_) {
     estimatePending_ = false;
-    const std::string text =
-        describeEstimate(plan_, state.steps_per_second, wallSeconds, state.stage);
-    log_.line(text);
-    log_.echo("hmadem: " + text);
+    text = describeEstimate(plan_, state.steps_per_second, wallSeconds, state.stage);
+  } else if (total > kEstimateRevisionFactor * estimatedTotal_s_ &&
+             revisions_ < kEstimateRevisions) {
+    ++revisions_;
+    text = describeRevision(state.steps_per_second, total, wallSeconds, estimatedTotal_s_);
+  } else {
+    return;
   }
+  estimatedTotal_s_ = total;
+  log_.line(text);
+  log_.echo("hmadem: " + text);
 }
 
 int RunOutput::snapshot(const Scene& scene, double cycle, double height_mm) {

@@ -53,7 +53,8 @@ class RunOutput {
   // contact-law key that limits overlap.
   void setDensityCheck(double fineToCoarse, double binderToCoarse, std::string overlapKey);
   // Tells the plan now (log.txt and console); the first showProgress after kEstimateAfter_s of
-  // wall time adds the projected time.
+  // wall time adds the projected time, and a later one that projects kEstimateRevisionFactor
+  // times longer tells the revised time.
   void announcePlan(const RunPlan& plan);
   // The same without telling the plan: only the estimate, once measured (for the stages of a
   // plan another RunOutput announced).
@@ -85,6 +86,8 @@ class RunOutput {
   std::string overlapKey_ = "contact.law";
   RunPlan plan_;
   bool estimatePending_ = false;
+  double estimatedTotal_s_ = 0.0;  // the plan's wall time as last told
+  int revisions_ = 0;
 };
 
 }  // namespace hmadem::protocol
