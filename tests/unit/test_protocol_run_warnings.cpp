@@ -12,6 +12,7 @@
 
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/protocol/run_report.hpp"
+#include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"
 
 namespace hmadem::protocol {
@@ -143,6 +144,21 @@ TEST(SgcDefinition, GyrationOrderNamesThePairAndTheKeyGivenWithSet) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.context().key, "sgc.n_des") << e.what();
     EXPECT_NE(std::string(e.what()).find("n_ini 8 must not exceed n_des 4"), std::string::npos);
+  }
+}
+
+TEST(SgcDefinition, OtherPairsNameBothKeysToo) {
+  // --set settle.max_time_s=0.05 below the file's min_time_s: the key given is blamed.
+  io::ScenarioReader reader = io::ScenarioReader::fromString("[settle]\nmin_time_s = 0.1\n",
+                                                             "s.toml", {"settle.max_time_s=0.05"});
+  try {
+    readSettle(reader);
+    ADD_FAILURE() << "min_time_s 0.1 > max_time_s 0.05 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.context().key, "settle.max_time_s") << e.what();
+    EXPECT_NE(std::string(e.what()).find("min_time_s 0.1 must not exceed max_time_s 0.05"),
+              std::string::npos)
+        << e.what();
   }
 }
 

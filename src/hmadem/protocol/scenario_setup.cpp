@@ -8,6 +8,7 @@
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/io/key_order.hpp"
 #include "hmadem/mix/mix_file.hpp"
 #include "hmadem/mix/placement.hpp"
 #include "hmadem/mix/specimen.hpp"
@@ -46,7 +47,9 @@ ParticleDefinition readParticles(io::ScenarioReader& reader, const MoldDefinitio
   ParticleDefinition p;
   p.count = reader.integer("particles.count", IntRange::closed(1, 10'000'000));
   p.diameterMin_mm = reader.number("particles.diameter_min_mm", Range::positive());
-  p.diameterMax_mm = reader.number("particles.diameter_max_mm", Range::atLeast(p.diameterMin_mm));
+  p.diameterMax_mm = reader.number("particles.diameter_max_mm", Range::positive());
+  io::requireOrder(reader, "particles.diameter_min_mm", p.diameterMin_mm,
+                   "particles.diameter_max_mm", p.diameterMax_mm);
   p.density_kg_m3 = reader.number("particles.density_kg_m3", Range::closed(100.0, 20000.0), 2650.0);
   const double narrowest = mold.shape == MoldShape::Cylinder
                                ? mold.diameter_mm

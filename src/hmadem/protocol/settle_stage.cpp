@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/key_order.hpp"
 
 namespace hmadem::protocol {
 
@@ -14,7 +15,8 @@ using io::Range;
 SettleDefinition readSettle(io::ScenarioReader& reader) {
   SettleDefinition d;
   d.maxTime_s = reader.number("settle.max_time_s", Range::positive(), d.maxTime_s);
-  d.minTime_s = reader.number("settle.min_time_s", Range::closed(0.0, d.maxTime_s), d.minTime_s);
+  d.minTime_s = reader.number("settle.min_time_s", Range::nonNegative(), d.minTime_s);
+  io::requireOrder(reader, "settle.min_time_s", d.minTime_s, "settle.max_time_s", d.maxTime_s);
   d.kineticEnergyRatio =
       reader.number("settle.kinetic_energy_ratio", Range::open(0.0, 1.0), d.kineticEnergyRatio);
   d.recordInterval_s =

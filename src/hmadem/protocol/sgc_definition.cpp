@@ -1,36 +1,16 @@
 #include "hmadem/protocol/sgc_definition.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/key_order.hpp"
 
 namespace hmadem::protocol {
 
 using io::IntRange;
 using io::Range;
-
-namespace {
-
-// N_ini ≤ N_des ≤ N_max: the message names both keys and values, and blames the one the user
-// changed with --set (or the first when neither or both were), so "--set sgc.n_ini=30" against a
-// file's n_des = 2 points at n_ini, not at the n_des the user never touched.
-void checkGyrationOrder(const io::ScenarioReader& reader, const std::string& lowKey, int low,
-                        const std::string& highKey, int high) {
-  if (low <= high) return;
-  const bool blameHigh =
-      reader.context(highKey, "").file == "--set" && reader.context(lowKey, "").file != "--set";
-  const std::string& key = blameHigh ? highKey : lowKey;
-  const auto shortName = [](const std::string& k) { return k.substr(k.find('.') + 1); };
-  throw InputError(
-      reader.context(key, fmt::format("{} <= {}", shortName(lowKey), shortName(highKey))),
-      fmt::format("{} {} must not exceed {} {}", shortName(lowKey), low, shortName(highKey), high));
-}
-
-}  // namespace
 
 SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) {
   SgcDefinition d;
@@ -55,8 +35,8 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   d.nIni = static_cast<int>(reader.integer("sgc.n_ini", IntRange::closed(1, 100000), d.nIni));
   d.nDes = static_cast<int>(reader.integer("sgc.n_des", IntRange::closed(1, 100000), d.nDes));
   d.nMax = static_cast<int>(reader.integer("sgc.n_max", IntRange::closed(1, 100000), d.nMax));
-  checkGyrationOrder(reader, "sgc.n_ini", d.nIni, "sgc.n_des", d.nDes);
-  checkGyrationOrder(reader, "sgc.n_des", d.nDes, "sgc.n_max", d.nMax);
+  io::requireOrder(reader, "sgc.n_ini", d.nIni, "sgc.n_des", d.nDes);
+  io::requireOrder(reader, "sgc.n_des", d.nDes, "sgc.n_max", d.nMax);
   d.gyrations =
       static_cast<int>(reader.integer("sgc.gyrations", IntRange::closed(1, 100000), d.nMax));
   d.stopHeight_mm = reader.number("sgc.stop_height_mm", Range::nonNegative(), 0.0);
