@@ -1,9 +1,12 @@
 #include "hmadem/protocol/settle_stage.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/key_order.hpp"
 
 namespace hmadem::protocol {
 
@@ -12,7 +15,8 @@ using io::Range;
 SettleDefinition readSettle(io::ScenarioReader& reader) {
   SettleDefinition d;
   d.maxTime_s = reader.number("settle.max_time_s", Range::positive(), d.maxTime_s);
-  d.minTime_s = reader.number("settle.min_time_s", Range::closed(0.0, d.maxTime_s), d.minTime_s);
+  d.minTime_s = reader.number("settle.min_time_s", Range::nonNegative(), d.minTime_s);
+  io::requireOrder(reader, "settle.min_time_s", d.minTime_s, "settle.max_time_s", d.maxTime_s);
   d.kineticEnergyRatio =
       reader.number("settle.kinetic_energy_ratio", Range::open(0.0, 1.0), d.kineticEnergyRatio);
   d.recordInterval_s =
@@ -128,9 +132,12 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
     output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
                        result.kineticEnergyRatio);
   } else {
-    output.log().print(
-        "warning: settle did not reach KE/E_ref < {:.3g} within {:.4g} s (now {:.3g})",
-        definition.kineticEnergyRatio, definition.maxTime_s, result.kineticEnergyRatio);
+    output.warn("not_settled", "settle.max_time_s",
+                fmt::format("settle did not reach KE/E_ref < {:.3g} within settle.max_time_s "
+                            "{:.4g} s (now {:.3g}): the packing is still moving; "
+                            "raise settle.max_time_s or settle.kinetic_energy_ratio",
+                            definition.kineticEnergyRatio, definition.maxTime_s,
+                            result.kineticEnergyRatio));
   }
   return result;
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/key_order.hpp"
 
 namespace hmadem::protocol {
 
@@ -32,8 +33,10 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
       reader.number("sgc.servo_max_strain_rate_1_s", Range::nonNegative(), s.maxStrainRate_1_s);
 
   d.nIni = static_cast<int>(reader.integer("sgc.n_ini", IntRange::closed(1, 100000), d.nIni));
-  d.nDes = static_cast<int>(reader.integer("sgc.n_des", IntRange::closed(d.nIni, 100000), d.nDes));
-  d.nMax = static_cast<int>(reader.integer("sgc.n_max", IntRange::closed(d.nDes, 100000), d.nMax));
+  d.nDes = static_cast<int>(reader.integer("sgc.n_des", IntRange::closed(1, 100000), d.nDes));
+  d.nMax = static_cast<int>(reader.integer("sgc.n_max", IntRange::closed(1, 100000), d.nMax));
+  io::requireOrder(reader, "sgc.n_ini", d.nIni, "sgc.n_des", d.nDes);
+  io::requireOrder(reader, "sgc.n_des", d.nDes, "sgc.n_max", d.nMax);
   d.gyrations =
       static_cast<int>(reader.integer("sgc.gyrations", IntRange::closed(1, 100000), d.nMax));
   d.stopHeight_mm = reader.number("sgc.stop_height_mm", Range::nonNegative(), 0.0);
