@@ -24,11 +24,13 @@ fs::path scratch(const std::string& name) {
 
 TEST(OutputDir, CreatesFolderAndSnapshots) {
   const fs::path dir = scratch("create") / "nested" / "run";
-  const OutputDir out = OutputDir::create(dir.string(), false);
-  EXPECT_TRUE(fs::is_directory(dir / "snapshots"));
-  EXPECT_EQ(out.file("curve.csv"), (dir / "curve.csv").string());
-  EXPECT_EQ(out.snapshots(), (dir / "snapshots").string());
-  // An empty existing folder is fine without --force.
+  {
+    const OutputDir out = OutputDir::create(dir.string(), false);
+    EXPECT_TRUE(fs::is_directory(dir / "snapshots"));
+    EXPECT_EQ(out.file("curve.csv"), (dir / "curve.csv").string());
+    EXPECT_EQ(out.snapshots(), (dir / "snapshots").string());
+  }
+  // An empty existing folder is fine without --force (once the first OutputDir let it go).
   EXPECT_NO_THROW(OutputDir::create(dir.string(), false));
   fs::remove_all(scratch("create"));
 }
@@ -71,6 +73,34 @@ TEST(OutputDir, ForceRemovesAnEarlierRunOnly) {
   EXPECT_FALSE(fs::exists(dir / "snapshots" / "index.csv"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not ours: left alone
   EXPECT_TRUE(fs::exists(dir / "snapshots" / "mine.png"));
+  fs::remove_all(dir);
+}
+
+// Issue 17: a folder is written by one process at a time. The lock (flock) belongs to an open
+// file description, so a second OutputDir in this same process meets it as another run would.
+TEST(OutputDir, RefusesAFolderAnotherRunWrites) {
+  const fs::path dir = scratch("locked");
+  {
+    const OutputDir first = OutputDir::create(dir.string(), false);
+    std::ofstream(dir / "curve.csv") << "being written";
+    EXPECT_TRUE(FolderLock::isHeld(dir.string()));
+    EXPECT_EQ(FolderLock::holder(dir.string()), getpid());
+    try {
+      OutputDir::create(dir.string(), true);  // not even with --force
+      FAIL() << "no InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("being written by another hmadem process (pid " +
+                                           std::to_string(getpid()) + ")"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(fs::exists(dir / "curve.csv"));  // nothing removed
+  }
+  // Released with the first OutputDir: the folder can be taken again (with --force, as it holds
+  // a run), and the lock file alone does not make a folder "not empty".
+  EXPECT_FALSE(FolderLock::isHeld(dir.string()));
+  EXPECT_NO_THROW(OutputDir::create(dir.string(), true));
+  EXPECT_NO_THROW(OutputDir::create(dir.string(), false));
   fs::remove_all(dir);
 }
 

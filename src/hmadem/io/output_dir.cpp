@@ -2,9 +2,11 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/io/folder_lock.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -31,9 +33,11 @@ void removeEarlierRun(const fs::path& dir) {
   }
 }
 
-// Empty, or holding nothing but an empty snapshots/ (a run that stopped before writing).
+// Empty, or holding nothing but an empty snapshots/ (a run that stopped before writing) and the
+// lock file.
 bool holdsNothing(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename() == FolderLock::fileName()) continue;
     const bool emptySnapshots = entry.path().filename() == "snapshots" && entry.is_directory() &&
                                 fs::is_empty(entry.path());
     if (!emptySnapshots) return false;
@@ -41,31 +45,47 @@ bool holdsNothing(const fs::path& dir) {
   return true;
 }
 
+InputError lockedBy(const std::string& path) {
+  const pid_t pid = FolderLock::holder(path);
+  return InputError({path, "-o", std::nullopt, "a folder no other run is writing"},
+                    "output folder is being written by another hmadem process" +
+                        (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
+                        "; wait for it to end or stop it");
+}
+
 }  // namespace
 
 OutputDir OutputDir::create(const std::string& path, bool force) {
   const fs::path dir(path);
   std::error_code ec;
-  if (fs::exists(dir, ec)) {
+  const bool existed = fs::exists(dir, ec);
+  if (existed) {
     if (!fs::is_directory(dir)) {
       throw InputError({path, "", std::nullopt, "a folder for the results"},
                        "exists and is not a folder");
     }
-    if (!holdsNothing(dir)) {
-      if (!force) {
-        throw InputError({path, "", std::nullopt, ""},
-                         "output folder exists and is not empty; use --force to overwrite the "
-                         "results of an earlier run");
-      }
-      removeEarlierRun(dir);
+    if (FolderLock::isHeld(path)) throw lockedBy(path);
+    if (!holdsNothing(dir) && !force) {
+      throw InputError({path, "", std::nullopt, ""},
+                       "output folder exists and is not empty; use --force to overwrite the "
+                       "results of an earlier run");
     }
   }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw InputError({path, "", std::nullopt, "a folder that can be created"},
+                     "cannot create output folder: " + ec.message());
+  }
+  // Locked before anything is removed, so that two runs never write the same folder.
+  std::optional<FolderLock> lock = FolderLock::tryAcquire(path);
+  if (!lock) throw lockedBy(path);
+  if (existed && !holdsNothing(dir)) removeEarlierRun(dir);
   fs::create_directories(dir / "snapshots", ec);
   if (ec) {
     throw InputError({path, "", std::nullopt, "a folder that can be created"},
                      "cannot create output folder: " + ec.message());
   }
-  return OutputDir(path);
+  return OutputDir(path, std::make_shared<FolderLock>(std::move(*lock)));
 }
 
 std::string OutputDir::file(const std::string& name) const {

@@ -2,7 +2,10 @@
 // The output folder of a run (DESIGN.md "Interfaces": curve.csv, summary.json, snapshots/,
 // specimen.csv, log.txt). Nothing the user wrote is overwritten without --force.
 
+#include <memory>
 #include <string>
+
+#include "hmadem/io/folder_lock.hpp"
 
 namespace hmadem::io {
 
@@ -12,7 +15,9 @@ class OutputDir {
   // an InputError (exit code 2) unless `force`; with `force` the files of an earlier run
   // (the contract files and snapshots/snapshot_*, specimen_*, walls_*, index.csv,
   // snapshots.pvd) are removed first so that no stale snapshot survives, and any other file
-  // in the folder is left alone.
+  // in the folder is left alone. The folder is locked (FolderLock, DIR/.hmadem.lock) for as long
+  // as this OutputDir or a copy of it lives: a folder another process writes is refused
+  // (InputError), with or without `force`.
   static OutputDir create(const std::string& path, bool force);
 
   const std::string& path() const { return path_; }
@@ -22,8 +27,10 @@ class OutputDir {
   std::string snapshots() const { return file("snapshots"); }
 
  private:
-  explicit OutputDir(std::string path) : path_(std::move(path)) {}
+  OutputDir(std::string path, std::shared_ptr<FolderLock> lock)
+      : path_(std::move(path)), lock_(std::move(lock)) {}
   std::string path_;
+  std::shared_ptr<FolderLock> lock_;
 };
 
 }  // namespace hmadem::io

@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/io/folder_lock.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/study/child_process.hpp"
 #include "hmadem/study/correlation_report.hpp"
 #include "hmadem/study/rank_group.hpp"
 #include "hmadem/study/specimen_runner.hpp"
@@ -79,6 +82,28 @@ void aggregate(const StudyPlan& plan, const std::vector<SpecimenSpec>& specimens
   std::fflush(stdout);
 }
 
+// A specimen folder still locked by a run (a run of an earlier study that has not yet died, or
+// one started by hand) is not touched: the study refuses before starting anything. A run that
+// was sent SIGTERM by the death of its study may need a moment, so the lock is waited for a few
+// seconds first.
+void refuseSecondWriters(const std::vector<SpecimenSpec>& specimens, const std::string& dir) {
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  for (const auto& s : specimens) {
+    for (const std::string& folder : {specimenTmpDir(dir, s), specimenDir(dir, s)}) {
+      while (io::FolderLock::isHeld(folder) && Clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+      if (io::FolderLock::isHeld(folder)) {
+        const pid_t pid = io::FolderLock::holder(folder);
+        throw InputError({folder, "--resume", std::nullopt, "a specimen folder no run is writing"},
+                         "is still being written by another hmadem process" +
+                             (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
+                             "; stop it or wait for it to end, then resume");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int runStudy(const StudyOptions& options) {
@@ -93,9 +118,12 @@ int runStudy(const StudyOptions& options) {
 
   RankGroup ranks;
   std::string error;
+  std::optional<io::FolderLock> studyLock;  // held by rank 0 until the study ends
   if (ranks.rank() == 0) {
     try {
-      prepareStudyFolder(options.outputDir, planText, baseText, {options.resume, options.force});
+      studyLock = prepareStudyFolder(options.outputDir, planText, baseText,
+                                     {options.resume, options.force});
+      refuseSecondWriters(specimens, options.outputDir);
     } catch (const InputError& e) {
       error = e.what();
     }
@@ -129,29 +157,42 @@ int runStudy(const StudyOptions& options) {
   std::fflush(stdout);
   const auto start = Clock::now();
   std::size_t finished = 0, failed = 0;
-  runSpecimens(pending, settings, [&](SpecimenRunResult& r) {
-    finishSpecimen(r, plan, options.outputDir);
-    ++finished;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const double eta =
-        elapsed / static_cast<double>(finished) * static_cast<double>(pending.size() - finished);
-    if (r.exitCode == 0) {
-      const auto v = io::readJsonFile(
-          (fs::path(specimenDir(options.outputDir, *r.spec)) / "voids.json").string());
-      fmt::print(
-          "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
-          "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",
-          who, finished, pending.size(), r.spec->name, r.wall_seconds,
-          v["air_voids_pct"].get<double>(), v["cycle"].get<double>(),
-          v["hi_vertical"].get<double>(), v["hi_lateral"].get<double>(), eta);
-    } else {
-      ++failed;
-      fmt::print("study: {}[{}/{}] {} FAILED (exit {}): {}; log {}/logs/{}.txt\n", who, finished,
-                 pending.size(), r.spec->name, r.exitCode, r.message, options.outputDir,
-                 r.spec->name);
-    }
-    std::fflush(stdout);
-  });
+  int stopSignal = 0;
+  runSpecimens(
+      pending, settings,
+      [&](SpecimenRunResult& r) {
+        finishSpecimen(r, plan, options.outputDir);
+        ++finished;
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        const double eta = elapsed / static_cast<double>(finished) *
+                           static_cast<double>(pending.size() - finished);
+        if (r.exitCode == 0) {
+          const auto v = io::readJsonFile(
+              (fs::path(specimenDir(options.outputDir, *r.spec)) / "voids.json").string());
+          fmt::print(
+              "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
+              "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",
+              who, finished, pending.size(), r.spec->name, r.wall_seconds,
+              v["air_voids_pct"].get<double>(), v["cycle"].get<double>(),
+              v["hi_vertical"].get<double>(), v["hi_lateral"].get<double>(), eta);
+        } else {
+          ++failed;
+          fmt::print("study: {}[{}/{}] {} FAILED (exit {}): {}; log {}/logs/{}.txt\n", who,
+                     finished, pending.size(), r.spec->name, r.exitCode, r.message,
+                     options.outputDir, r.spec->name);
+        }
+        std::fflush(stdout);
+      },
+      &stopSignal);
+  if (stopSignal != 0) {
+    // Every run this process started has ended; the finished specimens are kept.
+    fmt::print(stderr,
+               "hmadem: study {}stopped by {}: {} of {} specimens of this run finished; continue "
+               "with: hmadem study {} -o {} --resume\n",
+               who, signalName(stopSignal), finished - failed, pending.size(), options.planFile,
+               options.outputDir);
+    return 128 + stopSignal;
+  }
   ranks.barrier();
   if (ranks.rank() == 0) aggregate(plan, specimens, options.outputDir);
   // Every rank answers for its own specimens; rank 0 for the whole study.

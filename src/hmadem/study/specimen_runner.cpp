@@ -1,17 +1,14 @@
 #include "hmadem/study/specimen_runner.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
+#include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <thread>
 
-#include "hmadem/core/error.hpp"
-
-extern char** environ;
+#include "hmadem/io/folder_lock.hpp"
+#include "hmadem/study/child_process.hpp"
 
 namespace hmadem::study {
 namespace {
@@ -24,26 +21,6 @@ struct Child {
   Clock::time_point start;
   SpecimenRunResult result;
 };
-
-// posix_spawn with the child's stdout and stderr into `logPath`.
-pid_t spawn(const std::string& executable, const std::vector<std::string>& arguments,
-            const std::string& logPath) {
-  std::vector<std::string> argv{executable};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  std::vector<char*> cargv;
-  for (auto& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, STDIN_FILENO);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, executable.c_str(), &actions, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return error == 0 ? pid : -1;
-}
 
 }  // namespace
 
@@ -68,29 +45,48 @@ std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::strin
 
 std::vector<SpecimenRunResult> runSpecimens(const std::vector<const SpecimenSpec*>& specimens,
                                             const SpecimenRunSettings& settings,
-                                            const std::function<void(SpecimenRunResult&)>& finish) {
+                                            const std::function<void(SpecimenRunResult&)>& finish,
+                                            int* stopSignal) {
+  const StopSignals signals;
   std::vector<SpecimenRunResult> done;
   std::vector<Child> running;
   std::size_t next = 0;
+  int forwarded = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, settings.jobs));
-  while (next < specimens.size() || !running.empty()) {
-    while (next < specimens.size() && running.size() < jobs) {
+  const auto end = [&](SpecimenRunResult& r) {
+    finish(r);
+    done.push_back(r);
+  };
+  while ((next < specimens.size() && forwarded == 0) || !running.empty()) {
+    // Asked to stop: no new specimen, the signal passed on to the running ones, which are then
+    // waited for, so that none outlives the study.
+    if (signals.received() != 0 && forwarded == 0) {
+      forwarded = signals.received();
+      for (const Child& c : running) ::kill(c.pid, forwarded);
+    }
+    while (forwarded == 0 && next < specimens.size() && running.size() < jobs) {
       const SpecimenSpec& spec = *specimens[next++];
       const std::string tmp = specimenTmpDir(settings.studyDir, spec);
+      Child child;
+      child.result.spec = &spec;
+      if (io::FolderLock::isHeld(tmp)) {  // never a second writer beside a live one
+        child.result.exitCode = -1;
+        child.result.message = tmp + " is being written by another process (pid " +
+                               std::to_string(io::FolderLock::holder(tmp)) + ")";
+        end(child.result);
+        continue;
+      }
       std::error_code ec;
       fs::remove_all(tmp, ec);  // a half-written run of an interrupted study starts over
       fs::remove_all(specimenDir(settings.studyDir, spec), ec);
       const std::string log =
           (fs::path(settings.studyDir) / "logs" / (spec.name + ".txt")).string();
-      Child child;
-      child.result.spec = &spec;
       child.start = Clock::now();
-      child.pid = spawn(settings.executable, runArguments(spec, tmp), log);
+      child.pid = startChild(settings.executable, runArguments(spec, tmp), log);
       if (child.pid < 0) {
         child.result.exitCode = -1;
         child.result.message = "cannot start " + settings.executable;
-        finish(child.result);
-        done.push_back(child.result);
+        end(child.result);
         continue;
       }
       running.push_back(child);
@@ -98,23 +94,28 @@ std::vector<SpecimenRunResult> runSpecimens(const std::vector<const SpecimenSpec
     bool reaped = false;
     for (auto it = running.begin(); it != running.end();) {
       int status = 0;
-      if (waitpid(it->pid, &status, WNOHANG) != it->pid) {
+      if (::waitpid(it->pid, &status, WNOHANG) != it->pid) {
         ++it;
         continue;
       }
       SpecimenRunResult& r = it->result;
       r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
       r.wall_seconds = std::chrono::duration<double>(Clock::now() - it->start).count();
-      if (r.exitCode != 0) {
+      if (forwarded != 0 && r.exitCode != 0) {
+        r.exitCode = -1;
+        r.message = "stopped by " + signalName(forwarded) + " (the study was asked to stop)";
+      } else if (r.exitCode == kCannotExec) {
+        r.message = "cannot start " + settings.executable;
+      } else if (r.exitCode != 0) {
         r.message = r.exitCode == 2 ? "bad input (see the log)" : "the run failed (see the log)";
       }
-      finish(r);
-      done.push_back(r);
+      end(r);
       it = running.erase(it);
       reaped = true;
     }
     if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  if (stopSignal) *stopSignal = forwarded != 0 ? forwarded : signals.received();
   return done;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Runs the specimens of a study as independent processes: `hmadem run BASE -o DIR --threads 1
-// --force --set ...` of this same program, up to `jobs` at a time. Each run writes into
-// specimens/<name>.tmp; only a finished run (summary.json status "done") with its voids.json is
-// renamed to specimens/<name>, so an interrupted study never leaves a half-written specimen that
-// looks finished.
+// --force --set ...` of this same program, up to `jobs` at a time, each dying with the study. Each
+// run writes into specimens/<name>.tmp; only a finished run (summary.json status "done") with its
+// voids.json is renamed to specimens/<name>, so an interrupted study never leaves a half-written
+// specimen that looks finished.
 
 #include <functional>
 #include <string>
@@ -34,9 +34,14 @@ std::string specimenTmpDir(const std::string& studyDir, const SpecimenSpec& spec
 std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::string& outputDir);
 
 // Runs `specimens` (jobs at a time), calls `finish` in this process when one ends (to analyse it
-// and rename its folder) and `report` after that. Returns the results in the order they ended.
+// and rename its folder). Returns the results in the order they ended. The runs die with this
+// process (child_process.hpp); SIGTERM, SIGINT or SIGHUP stops the study: no new specimen
+// starts, the signal is forwarded to the running ones, they are waited for, and the signal is
+// stored in `*stopSignal` (0 when none came). A specimen whose folder another process holds
+// locked (io::FolderLock) is not started.
 std::vector<SpecimenRunResult> runSpecimens(const std::vector<const SpecimenSpec*>& specimens,
                                             const SpecimenRunSettings& settings,
-                                            const std::function<void(SpecimenRunResult&)>& finish);
+                                            const std::function<void(SpecimenRunResult&)>& finish,
+                                            int* stopSignal = nullptr);
 
 }  // namespace hmadem::study

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "hmadem/core/error.hpp"
@@ -24,6 +25,30 @@ void writeText(const fs::path& path, const std::string& text) {
     throw InputError({path.string(), "-o", std::nullopt, "a writable folder"}, "cannot write");
 }
 
+// Empty, or holding nothing but the lock file.
+bool holdsNothing(const fs::path& root) {
+  if (!fs::exists(root)) return true;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (entry.path().filename() != io::FolderLock::fileName()) return false;
+  }
+  return true;
+}
+
+InputError studyRunning(const std::string& dir) {
+  const pid_t pid = io::FolderLock::holder(dir);
+  return InputError({dir, "-o", std::nullopt, "a study folder no other hmadem study is running"},
+                    "the study in this folder is still running" +
+                        (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
+                        "; wait for it to end or stop it (kill -TERM) before --resume or --force");
+}
+
+io::FolderLock lockStudy(const std::string& dir) {
+  fs::create_directories(dir);
+  std::optional<io::FolderLock> lock = io::FolderLock::tryAcquire(dir);
+  if (!lock) throw studyRunning(dir);
+  return std::move(*lock);
+}
+
 }  // namespace
 
 std::string readWholeFile(const std::string& path) {
@@ -34,14 +59,15 @@ std::string readWholeFile(const std::string& path) {
   return text.str();
 }
 
-void prepareStudyFolder(const std::string& dir, const std::string& planText,
-                        const std::string& baseText, const StudyFolderOptions& options) {
+io::FolderLock prepareStudyFolder(const std::string& dir, const std::string& planText,
+                                  const std::string& baseText, const StudyFolderOptions& options) {
   const fs::path root(dir);
   if (fs::exists(root) && !fs::is_directory(root)) {
     throw InputError({dir, "-o", std::nullopt, "a folder for the study"},
                      "exists and is not a folder");
   }
-  const bool empty = !fs::exists(root) || fs::is_empty(root);
+  if (fs::exists(root) && io::FolderLock::isHeld(dir)) throw studyRunning(dir);
+  const bool empty = holdsNothing(root);
   if (!empty && options.resume && !options.force) {
     if (!fs::exists(root / "plan.toml")) {
       throw InputError({dir, "--resume", std::nullopt, "a study folder (with plan.toml)"},
@@ -58,15 +84,17 @@ void prepareStudyFolder(const std::string& dir, const std::string& planText,
                         "the base scenario this study was started with"},
                        "the base scenario differs; --force to start over");
     }
+    io::FolderLock lock = lockStudy(dir);
     fs::create_directories(root / "specimens");
     fs::create_directories(root / "logs");
-    return;
+    return lock;
   }
   if (!empty && !options.force) {
     throw InputError(
         {dir, "-o", std::nullopt, "--resume to continue the study, --force to start over"},
         "output folder exists and is not empty");
   }
+  io::FolderLock lock = lockStudy(dir);  // before anything is removed
   if (!empty) {
     for (const char* name : kStudyFiles) fs::remove(root / name);
     fs::remove_all(root / "specimens");
@@ -76,6 +104,7 @@ void prepareStudyFolder(const std::string& dir, const std::string& planText,
   fs::create_directories(root / "logs");
   writeText(root / "plan.toml", planText);
   writeText(root / "base.toml", baseText);
+  return lock;
 }
 
 bool specimenFinished(const std::string& specimenDir) {

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "hmadem/io/folder_lock.hpp"
+
 namespace hmadem::study {
 
 struct StudyFolderOptions {
@@ -14,9 +16,11 @@ struct StudyFolderOptions {
   bool force = false;
 };
 
-// Creates or checks `dir` for a study of `planText` on `baseText`. Throws InputError.
-void prepareStudyFolder(const std::string& dir, const std::string& planText,
-                        const std::string& baseText, const StudyFolderOptions& options);
+// Creates or checks `dir` for a study of `planText` on `baseText` and locks it for the study
+// (io::FolderLock: a second study on the same folder, --resume or --force, is refused while the
+// first lives). Throws InputError.
+io::FolderLock prepareStudyFolder(const std::string& dir, const std::string& planText,
+                                  const std::string& baseText, const StudyFolderOptions& options);
 
 // A specimen run is finished when its folder holds summary.json with status "done" and the
 // study's voids.json; anything else (no folder, a half-written one) is run again.
