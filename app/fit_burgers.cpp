@@ -18,6 +18,7 @@
 #include "hmadem/io/dynamic_modulus_csv.hpp"
 #include "hmadem/rheology/burgers_fit.hpp"
 #include "hmadem/rheology/master_curve_fit.hpp"
+#include "hmadem/rheology/solver_log.hpp"
 
 namespace hmadem::app {
 namespace {
@@ -77,7 +78,44 @@ std::vector<std::string> extrapolationWarnings(const rheology::DynamicModulusDat
   return warnings;
 }
 
+// What a converged fit still does not tell, in words: parameters that ran off to a limit, and
+// standard errors that could not be computed (they are null in fit.json).
+std::vector<std::string> determinacyWarnings(const rheology::MasterCurveFit& master,
+                                             const rheology::BurgersFit& burgers) {
+  std::vector<std::string> warnings = master.runaways;
+  if (!master.statistics.covarianceAvailable) {
+    warnings.push_back(
+        master.runaways.empty()
+            ? "the master curve's standard errors cannot be computed: the data do not determine "
+              "all its parameters at once (near rank-deficient covariance). They are null in "
+              "fit.json; fit again with another shift form (--shift polynomial or arrhenius) or "
+              "with more test temperatures"
+            : "no standard errors for the master curve (null in fit.json): with a parameter at "
+              "its limit they would describe the search, not the data");
+  }
+  warnings.insert(warnings.end(), burgers.runaways.begin(), burgers.runaways.end());
+  if (!burgers.statistics.covarianceAvailable) {
+    warnings.push_back(
+        burgers.runaways.empty()
+            ? "the Burgers standard errors cannot be computed: the master curve over the window "
+              "does not determine E1, eta1, E2 and eta2 at once (near rank-deficient "
+              "covariance). They are null in fit.json; widen --frequency-window-Hz or add "
+              "phase angles to the data"
+            : "no standard errors for the Burgers parameters (null in fit.json): with a "
+              "parameter at its limit they would describe the search, not the data");
+  }
+  return warnings;
+}
+
+// "19.96 ± 0.12", or "19.96 (no standard error)" when the error is not known.
+std::string withError(double value, double error) {
+  return std::isfinite(error) ? fmt::format("{:.4g} ± {:.2g}", value, error)
+                              : fmt::format("{:.4g}", value);
+}
+
 ExitCode run(const FitBurgersOptions& o, const std::string& commandLine) {
+  // Ceres' own log goes to DIR/solver.log, never to the terminal.
+  const rheology::SolverLog solverLog;
   // Everything the user gave is checked before fitting.
   const rheology::DynamicModulusData data = io::readDynamicModulusCsv(o.data);
   const std::size_t temperatures = data.temperatures().size();
@@ -118,17 +156,20 @@ ExitCode run(const FitBurgersOptions& o, const std::string& commandLine) {
   const rheology::BurgersFit burgers = rheology::fitBurgers(target);
 
   io::BurgersFitReport report{
-      o.data, o.temperature_C, lo,      hi,      extrapolationWarnings(data, master, o, lo, hi),
-      &data,  &master,         &target, &burgers};
+      o.data, o.temperature_C, lo,      hi,       extrapolationWarnings(data, master, o, lo, hi),
+      &data,  &master,         &target, &burgers, ""};
   if (data.hasPhaseAngle() && target.phaseFrequency_Hz.empty()) {
     report.warnings.push_back(
         "no measured phase angle falls inside the window once shifted to the target temperature: "
         "the Burgers fit uses |E*| alone, and eta1 is weakly determined");
   }
-  if (!burgers.statistics.covarianceAvailable) {
-    report.warnings.push_back("the Burgers Jacobian is rank deficient: no standard errors");
-  }
+  for (const auto& w : determinacyWarnings(master, burgers)) report.warnings.push_back(w);
   std::filesystem::create_directories(dir);
+  const auto solverLines = solverLog.lines();
+  if (!solverLines.empty()) {
+    report.solverLog = "solver.log";
+    solverLog.write((dir / "solver.log").string());
+  }
   io::writeFitJson(report, (dir / "fit.json").string());
   io::writeBurgersToml(report, commandLine, (dir / "burgers.toml").string());
   io::writeFitSvg(report, (dir / "fit.svg").string());
@@ -144,13 +185,15 @@ ExitCode run(const FitBurgersOptions& o, const std::string& commandLine) {
   const auto& p = burgers.parameters;
   const double* se = burgers.standardErrors;
   fmt::print(
-      "Burgers at {:g} °C over {:g}–{:g} Hz: E1 {:.4g} ± {:.2g} MPa, eta1 {:.4g} ± {:.2g} "
-      "MPa·s, E2 {:.4g} ± {:.2g} MPa, eta2 {:.4g} ± {:.2g} MPa·s; R² {:.5f} ({} phase "
-      "points)\n",
-      o.temperature_C, lo, hi, p.maxwellStiffness, se[0], p.maxwellViscosity, se[1],
-      p.kelvinStiffness, se[2], p.kelvinViscosity, se[3], burgers.statistics.rSquared,
-      target.phaseFrequency_Hz.size());
-  fmt::print("wrote {}/fit.json, burgers.toml, fit.svg\n", o.outputDir);
+      "Burgers at {:g} °C over {:g}–{:g} Hz: E1 {} MPa, eta1 {} MPa·s, E2 {} MPa, eta2 {} "
+      "MPa·s; R² {:.5f} ({} phase points){}\n",
+      o.temperature_C, lo, hi, withError(p.maxwellStiffness, se[0]),
+      withError(p.maxwellViscosity, se[1]), withError(p.kelvinStiffness, se[2]),
+      withError(p.kelvinViscosity, se[3]), burgers.statistics.rSquared,
+      target.phaseFrequency_Hz.size(),
+      burgers.statistics.covarianceAvailable ? "" : "; no standard errors (see the warnings)");
+  fmt::print("wrote {}/fit.json, burgers.toml, fit.svg{}\n", o.outputDir,
+             report.solverLog.empty() ? "" : ", solver.log (Ceres' own messages)");
   return 0;
 }
 

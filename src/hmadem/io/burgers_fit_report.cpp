@@ -48,6 +48,7 @@ Json masterCurveJson(const BurgersFitReport& r) {
   for (int k = 0; k < 4; ++k) se[sigmoidNames[k]] = number(m.sigmoidStandardErrors[k]);
   for (std::size_t k = 0; k < names.size(); ++k) se[names[k]] = number(m.shiftStandardErrors[k]);
   j["standard_errors"] = se;
+  j["standard_errors_available"] = m.statistics.covarianceAvailable;
   j["r_squared"] = m.statistics.rSquared;
   j["residual_std_log10"] = m.statistics.residualStdDev;
   j["points"] = m.statistics.points;
@@ -80,6 +81,7 @@ Json burgersJson(const BurgersFitReport& r) {
                           {"eta1_MPa_s", number(b.standardErrors[1])},
                           {"E2_MPa", number(b.standardErrors[2])},
                           {"eta2_MPa_s", number(b.standardErrors[3])}};
+  j["standard_errors_available"] = b.statistics.covarianceAvailable;
   j["r_squared"] = b.statistics.rSquared;
   j["residual_std"] = b.statistics.residualStdDev;
   j["modulus_points"] = t.frequency_Hz.size();
@@ -110,6 +112,7 @@ void writeFitJson(const BurgersFitReport& r, const std::string& path) {
   j["target_temperature_C"] = r.targetTemperature_C;
   j["frequency_window_Hz"] = {r.lowFrequency_Hz, r.highFrequency_Hz};
   j["warnings"] = r.warnings;
+  j["solver_log"] = r.solverLog.empty() ? Json(nullptr) : Json(r.solverLog);
   j["burgers"] = burgersJson(r);
   j["master_curve"] = masterCurveJson(r);
   openForWriting(path) << j.dump(2) << "\n";

@@ -6,9 +6,13 @@
 #include <cmath>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/rheology/fit_runaway.hpp"
 
 namespace hmadem::rheology {
 namespace {
+
+// Each ln p is searched within ± this of its start (a factor e^30 ≈ 1e13 either way).
+constexpr double kLogSpan = 30.0;
 
 BurgersParameters fromLog(const double* x) {
   return {std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), std::exp(x[3])};
@@ -64,7 +68,7 @@ BurgersFit fitBurgers(const BurgersFitTarget& target) {
 
   // Starts: Maxwell spring near the highest modulus, the series plateau near the lowest, and the
   // retardation (η2/E2) and relaxation (η1/E1) times spread over the window.
-  double best[4] = {0, 0, 0, 0};
+  double best[4] = {0, 0, 0, 0}, bestStart[4] = {0, 0, 0, 0};
   double bestCost = INFINITY;
   int bestIterations = 0;
   for (double e1Scale : {1.2, 3.0}) {
@@ -73,15 +77,17 @@ BurgersFit fitBurgers(const BurgersFitTarget& target) {
     for (double tau2 : {1.0 / wLo, 1.0 / wMid, 1.0 / wHi}) {
       for (double tau1 : {100.0 / wLo, 10.0 / wLo, 1.0 / wMid}) {
         double x[4] = {std::log(e1), std::log(e1 * tau1), std::log(e2), std::log(e2 * tau2)};
+        const double start[4] = {x[0], x[1], x[2], x[3]};
         ceres::Problem problem;
         buildProblem(problem, target, x);
         // Keep the logs finite: a curve that does not show an element pushes it towards 0 or ∞.
         for (int k = 0; k < 4; ++k) {
-          problem.SetParameterLowerBound(x, k, x[k] - 30.0);
-          problem.SetParameterUpperBound(x, k, x[k] + 30.0);
+          problem.SetParameterLowerBound(x, k, x[k] - kLogSpan);
+          problem.SetParameterUpperBound(x, k, x[k] + kLogSpan);
         }
         ceres::Solver::Options options;
         options.linear_solver_type = ceres::DENSE_QR;
+        options.logging_type = ceres::SILENT;
         options.max_num_iterations = 500;
         options.function_tolerance = 1e-15;
         options.parameter_tolerance = 1e-13;
@@ -91,6 +97,7 @@ BurgersFit fitBurgers(const BurgersFitTarget& target) {
         if (summary.IsSolutionUsable() && summary.final_cost < bestCost) {
           bestCost = summary.final_cost;
           std::copy(x, x + 4, best);
+          std::copy(start, start + 4, bestStart);
           bestIterations = static_cast<int>(summary.iterations.size());
         }
       }
@@ -128,7 +135,10 @@ BurgersFit fitBurgers(const BurgersFitTarget& target) {
     for (int k = 0; k < 4; ++k) {
       fit.standardErrors[k] = values[k] * std::sqrt(std::max(0.0, matrix[5 * k]) * variance);
     }
-  } else {
+  }
+  fit.runaways = burgersRunaways(best, bestStart, kLogSpan, *fLo, *fHi);
+  if (!fit.runaways.empty()) fit.statistics.covarianceAvailable = false;
+  if (!fit.statistics.covarianceAvailable) {
     for (double& se : fit.standardErrors) se = NAN;
   }
   return fit;

@@ -5,6 +5,7 @@
 // parameterisation: the solver moves ln E1, ln η1, ln E2, ln η2. Frequencies are in Hz and
 // enter the closed forms as ω = 2π f.
 
+#include <string>
 #include <vector>
 
 #include "hmadem/rheology/burgers_model.hpp"
@@ -30,6 +31,9 @@ struct BurgersFit {
   FitStatistics statistics;  // R² on log10|E*|; residualStdDev over all residuals
   std::vector<double> fittedLog10Modulus_MPa;  // at target.frequency_Hz
   std::vector<double> fittedPhaseAngle_rad;    // at target.phaseFrequency_Hz
+  // Parameters that ran off to 0 or ∞ (the limits of the search), one sentence each
+  // (fit_runaway.hpp); when any did, covarianceAvailable is false and the errors are NaN.
+  std::vector<std::string> runaways;
 };
 
 // Fits E1, η1, E2, η2 to `target` from several starts and keeps the best. Needs at least five

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/rheology/fit_runaway.hpp"
 
 namespace hmadem::rheology {
 namespace {
@@ -66,10 +67,9 @@ std::unique_ptr<ceres::Problem> buildProblem(const DynamicModulusData& data, Shi
   // Bounds keep exp() of eq. 3.23 finite while the solver explores: |E*| between 1e-5 and 1e10
   // MPa, a slope of at most 5 per decade (real mixtures and mastics: 0.3–1.5), gamma ≤ 0 (the
   // material stiffens with frequency).
-  const double lower[4] = {-5.0, 1e-3, -30.0, -5.0}, upper[4] = {10.0, 15.0, 30.0, 0.0};
   for (int k = 0; k < 4; ++k) {
-    problem->SetParameterLowerBound(trial.sigmoid, k, lower[k]);
-    problem->SetParameterUpperBound(trial.sigmoid, k, upper[k]);
+    problem->SetParameterLowerBound(trial.sigmoid, k, kSigmoidLowerBound[k]);
+    problem->SetParameterUpperBound(trial.sigmoid, k, kSigmoidUpperBound[k]);
   }
   if (form == ShiftForm::Wlf) {
     // C2 + T − T_ref must stay positive over the data, or a_T has a pole inside it.
@@ -82,6 +82,7 @@ std::unique_ptr<ceres::Problem> buildProblem(const DynamicModulusData& data, Shi
 void solve(ceres::Problem& problem, Trial& trial) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
+  options.logging_type = ceres::SILENT;
   options.max_num_iterations = 500;
   options.function_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
@@ -225,8 +226,12 @@ MasterCurveFit fitMasterCurve(const DynamicModulusData& data,
       }
     }
   }
+  // A parameter at a limit makes the standard errors describe the search box, not the data.
+  fit.runaways = masterCurveRunaways(fit.curve, temperatures, tRef - temperatures.front() + 1.0);
+  if (!fit.runaways.empty()) fit.statistics.covarianceAvailable = false;
   if (!fit.statistics.covarianceAvailable) {
     for (double& se : fit.sigmoidStandardErrors) se = NAN;
+    for (double& se : fit.shiftStandardErrors) se = NAN;
   }
   return fit;
 }

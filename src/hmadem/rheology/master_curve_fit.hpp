@@ -2,8 +2,11 @@
 // Joint least-squares fit of the sigmoidal master curve (eq. 3.23) and of the shift factors
 // (eq. 3.22) to dynamic modulus data at several temperatures, with Ceres Solver. The residual of
 // a point is log10|E*|_measured − log10|E*|_curve(log10 f + log10 a_T(T)); every point weighs the
-// same. Standard errors come from the Ceres covariance (J^T J)^-1 scaled by the residual variance.
+// same. Standard errors come from the Ceres covariance (J^T J)^-1 scaled by the residual variance;
+// they are NaN when it cannot be computed or a parameter ran off (`runaways`). Ceres logs nothing
+// to the terminal (logging_type SILENT; its glog messages: rheology/solver_log.hpp).
 
+#include <string>
 #include <vector>
 
 #include "hmadem/rheology/dynamic_modulus_data.hpp"
@@ -32,6 +35,9 @@ struct MasterCurveFit {
   std::vector<double> shiftStandardErrors;         // one per shift coefficient
   FitStatistics statistics;
   std::vector<MasterCurvePointResidual> residuals;
+  // Parameters that ran off to a degenerate limit or stopped at the search box, one sentence
+  // each (fit_runaway.hpp); when any did, covarianceAvailable is false and the errors are NaN.
+  std::vector<std::string> runaways;
 };
 
 // Checks the data first (checkDynamicModulusData) and throws InputError when the shift cannot be
