@@ -152,5 +152,32 @@ TEST_F(Stl, BadFilesAreInputErrorsNamingTheFileAndLine) {
   EXPECT_THROW(readStl(file("ok.stl"), -1e-3), InputError);
 }
 
+// Issue 17: a binary STL that declares four billion triangles must not exhaust memory, whether
+// the file is short (a lying header) or really that long (a sparse file of 200 GB, which costs no
+// disk): both are refused from their size, before anything is allocated.
+TEST_F(Stl, FourBillionTrianglesAreRefusedWithoutReading) {
+  std::string header(80, ' ');
+  const std::uint32_t count = 4'000'000'000u;
+  header.append(reinterpret_cast<const char*>(&count), 4);
+  const auto lying = writeText("lying.stl", header + std::string(50, '\0'));
+  try {
+    readStl(lying, 1e-3);
+    ADD_FAILURE() << "a header declaring 4e9 triangles was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("4000000000"), std::string::npos) << e.what();
+  }
+  const auto sparse = writeText("sparse.stl", header);
+  std::error_code ec;
+  fs::resize_file(sparse, 84 + 50 * std::uintmax_t{count}, ec);
+  if (ec) GTEST_SKIP() << "no sparse 200 GB file on this file system: " << ec.message();
+  try {
+    readStl(sparse, 1e-3);
+    ADD_FAILURE() << "a 200 GB STL was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
+  fs::remove(sparse);
+}
+
 }  // namespace
 }  // namespace hmadem

@@ -133,6 +133,17 @@ TriangleMesh readStl(const std::filesystem::path& file, double metresPerUnit) {
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(file, std::nullopt, "a readable STL file", "cannot open STL file");
+  // The size is checked before anything is read, so that a huge (or sparse) file, or a binary
+  // header declaring four billion triangles, cannot exhaust memory.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxStlBytes) {
+    fail(file, std::nullopt,
+         fmt::format("an STL file of at most {} MB ({} binary triangles)", kMaxStlBytes >> 20,
+                     (kMaxStlBytes - 84) / 50),
+         ec ? "not a regular file (" + ec.message() + ")"
+            : fmt::format("file of {} bytes is too large", size));
+  }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 
   Facets facets;
