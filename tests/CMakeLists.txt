@@ -68,3 +68,6 @@ if(TARGET unit_test_io_vtk)
            COMMAND ${vtk_python} ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_io_vtk_readback.py ${vtk_sample_dir})
   set_tests_properties(io.vtk_readback PROPERTIES FIXTURES_REQUIRED vtk_sample)
 endif()
+
+# Fuzz harnesses of the readers, replayed over their seed and regression corpus (tests/fuzz).
+add_subdirectory(fuzz)

@@ -1,0 +1,34 @@
+# Fuzz harnesses (issue 17 item 2), one a reader. Built two ways:
+#  - with HMADEM_FUZZ (the `fuzz` preset, clang): libFuzzer executables for scripts/fuzz, the
+#    hmadem libraries instrumented for coverage (-fsanitize=fuzzer-no-link) and ASan + UBSan;
+#  - otherwise (ci, debug presets): the same harnesses with replay_main.cpp, which CTest runs as
+#    fuzz.<reader> over the seed corpus (examples/) and corpus/<reader>/ (extra seeds and every
+#    input a fuzzer ever found a fault with, kept as a regression test).
+set(fuzz_examples ${PROJECT_SOURCE_DIR}/examples)
+set(seeds_scenario ${fuzz_examples}/*.toml ${fuzz_examples}/clumps/*.toml)
+set(seeds_mix ${fuzz_examples}/mixes/*.toml)
+set(seeds_study_plan ${fuzz_examples}/study-*.toml)
+set(seeds_dynamic_modulus ${fuzz_examples}/mastic/*.csv)
+set(seeds_specimen_csv)
+set(seeds_clump_template ${fuzz_examples}/clumps/*.csv)
+set(seeds_stl)
+set(fuzz_readers scenario mix study_plan dynamic_modulus specimen_csv clump_template stl)
+
+foreach(reader IN LISTS fuzz_readers)
+  set(target fuzz_${reader})
+  if(HMADEM_FUZZ)
+    add_executable(${target} fuzz_${reader}.cpp fuzz_support.cpp)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${target} fuzz_${reader}.cpp fuzz_support.cpp replay_main.cpp)
+  endif()
+  target_link_libraries(${target} PRIVATE hmadem_protocol)
+  target_compile_definitions(${target} PRIVATE HMADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(inputs)
+  if(seeds_${reader})
+    file(GLOB inputs CONFIGURE_DEPENDS ${seeds_${reader}})
+  endif()
+  file(GLOB kept CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader}/*)
+  list(APPEND inputs ${kept})
+  add_test(NAME fuzz.${reader} COMMAND ${target} ${inputs})
+endforeach()
