@@ -1,9 +1,10 @@
 # Fuzz harnesses (issue 17 item 2), one a reader. Built two ways:
-#  - with HMADEM_FUZZ (the `fuzz` preset, clang): libFuzzer executables for scripts/fuzz, the
-#    hmadem libraries instrumented for coverage (-fsanitize=fuzzer-no-link) and ASan + UBSan;
-#  - otherwise (ci, debug presets): the same harnesses with replay_main.cpp, which CTest runs as
-#    fuzz.<reader> over the seed corpus (examples/) and corpus/<reader>/ (extra seeds and every
-#    input a fuzzer ever found a fault with, kept as a regression test).
+#  - with HMADEM_FUZZ (the debug preset, clang): libFuzzer executables for scripts/fuzz, the
+#    readers instrumented for coverage (coverage_allowlist.txt), everything under ASan + UBSan;
+#  - otherwise (ci preset, GCC): the same harnesses with replay_main.cpp.
+# Either way CTest runs each as fuzz.<reader> over the seed corpus (examples/) and
+# corpus/<reader>/ (extra seeds, and every input a fuzzer ever found a fault with, kept as a
+# regression test); libFuzzer, given files, runs each once.
 set(fuzz_examples ${PROJECT_SOURCE_DIR}/examples)
 set(seeds_scenario ${fuzz_examples}/*.toml ${fuzz_examples}/clumps/*.toml)
 set(seeds_mix ${fuzz_examples}/mixes/*.toml)
@@ -31,4 +32,7 @@ foreach(reader IN LISTS fuzz_readers)
   file(GLOB kept CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader}/*)
   list(APPEND inputs ${kept})
   add_test(NAME fuzz.${reader} COMMAND ${target} ${inputs})
+  # The same list for scripts/fuzz, which copies it into the working corpus of a fuzzing run.
+  list(JOIN inputs "\n" input_lines)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds_${reader}.txt "${input_lines}\n")
 endforeach()

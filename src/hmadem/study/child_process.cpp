@@ -1,6 +1,7 @@
 #include "hmadem/study/child_process.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -29,13 +30,23 @@ pid_t startChild(const std::string& executable, const std::vector<std::string>& 
   std::vector<char*> cargv;
   for (auto& a : argv) cargv.push_back(a.data());
   cargv.push_back(nullptr);
+  // The stop signals are blocked across fork, so that one sent to the child before it has put
+  // back the default actions is not lost in the study's handler: it is delivered (and ends the
+  // child) once unblocked.
+  sigset_t stop, previous;
+  sigemptyset(&stop);
+  for (int s : kStopSignals) sigaddset(&stop, s);
+  ::pthread_sigmask(SIG_BLOCK, &stop, &previous);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid != 0) return pid;  // the parent, or -1
+  if (pid != 0) {  // the parent, or -1
+    ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+    return pid;
+  }
   // Die with the parent; if it already died between fork and prctl, go now.
   if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || ::getppid() != parent) ::_exit(kCannotExec);
-  // The study's own handlers must not apply in the child before exec resets them.
   for (int s : kStopSignals) ::signal(s, SIG_DFL);
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   const int in = ::open("/dev/null", O_RDONLY);
   const int out = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (in < 0 || out < 0) ::_exit(kCannotExec);
