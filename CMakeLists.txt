@@ -13,6 +13,7 @@ option(HMADEM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(HMADEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(HMADEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HMADEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(HMADEM_FUZZ "Build the reader fuzz harnesses with libFuzzer (clang; the debug preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -35,8 +36,19 @@ if(HMADEM_WERROR)
   target_compile_options(hmadem_options INTERFACE -Werror)
 endif()
 if(HMADEM_SANITIZE)
-  target_compile_options(hmadem_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Every undefined-behaviour finding stops the program, so that a test cannot pass over one.
+  target_compile_options(hmadem_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(hmadem_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(HMADEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HMADEM_FUZZ needs clang (libFuzzer): use the debug preset")
+  endif()
+  # Coverage for libFuzzer in the readers only (tests/fuzz/coverage_allowlist.txt), so that the
+  # engine's hot loops, which the test suite runs in this same build, stay uninstrumented.
+  target_compile_options(hmadem_options INTERFACE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_allowlist.txt)
 endif()
 target_include_directories(hmadem_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hmadem_options INTERFACE Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
