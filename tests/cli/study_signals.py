@@ -23,7 +23,11 @@ run = run_command
 os.makedirs("mixes", exist_ok=True)
 shutil.copy(os.path.join(source, "examples/mixes/ca-0.7.toml"), "mixes/ca-0.7.toml")
 with open(os.path.join(source, "examples/study-base-sgc.toml")) as f:
-    write("base.toml", f.read().replace("max_time_s = 1.0", "max_time_s = 0.3"))
+    # The study's process handling, not the contact physics: the bare Burgers law (the film's
+    # stone core would make every specimen 7x longer; tests/cli/run_sgc_film.py has the film).
+    base = f.read().replace("max_time_s = 1.0", "max_time_s = 0.3")
+    write("base.toml", base.replace("[contact.film]\n", "[contact.film]\nenabled = false\n"))
+    assert "enabled = false" in open("base.toml").read()
 write("plan.toml", """
 [study]
 base = "base.toml"
