@@ -11,15 +11,13 @@ namespace fs = std::filesystem;
 
 const std::string& workspace() {
   static const std::string dir = [] {
-    const fs::path root =
-        fs::temp_directory_path() / ("hmadem-fuzz-" + std::to_string(::getpid()));
+    const fs::path root = fs::temp_directory_path() / ("hmadem-fuzz-" + std::to_string(::getpid()));
     fs::remove_all(root);
     fs::create_directories(root);
     fs::copy(fs::path(HMADEM_SOURCE_DIR) / "examples", root, fs::copy_options::recursive);
     std::atexit([] {
       std::error_code ec;
-      fs::remove_all(fs::temp_directory_path() / ("hmadem-fuzz-" + std::to_string(::getpid())),
-                     ec);
+      fs::remove_all(fs::temp_directory_path() / ("hmadem-fuzz-" + std::to_string(::getpid())), ec);
     });
     return root.string();
   }();
