@@ -13,7 +13,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, run_command, write, write_study_base  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("study_grid")
@@ -21,20 +21,12 @@ run = run_command
 
 
 
-os.makedirs("mixes", exist_ok=True)
-shutil.copy(os.path.join(source, "examples/mixes/ca-0.7.toml"), "mixes/ca-0.7.toml")
-with open(os.path.join(source, "examples/study-base-sgc.toml")) as f:
-    base = f.read()
-base = base.replace("gyrations = 12", "gyrations = 3").replace("n_ini = 2", "n_ini = 1")
-base = base.replace("n_des = 8", "n_des = 2").replace("n_max = 12", "n_max = 3")
-base = base.replace("snapshot_gyrations = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]", "snapshot_gyrations = [0, 1, 2, 3]")
-base = base.replace("max_time_s = 1.0", "max_time_s = 0.3")
-# The study's mechanics, not the contact physics (tests/cli/run_sgc_film.py has the film): the
-# bare Burgers law, whose time step is 7x longer, keeps this test short.
-base = base.replace("[contact.film]\n", "[contact.film]\nenabled = false\n")
-assert "enabled = false" in base
-with open("base.toml", "w") as f:
-    f.write(base)
+write_study_base(source, [
+    ("gyrations = 12", "gyrations = 3"), ("n_ini = 2", "n_ini = 1"), ("n_des = 8", "n_des = 2"),
+    ("n_max = 12", "n_max = 3"),
+    ("snapshot_gyrations = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]",
+     "snapshot_gyrations = [0, 1, 2, 3]"),
+    ("max_time_s = 1.0", "max_time_s = 0.3")])
 
 PLAN = """
 [study]

@@ -7,27 +7,19 @@ folder another process writes. The specimens are tiny (2 × 2 grid of ~100 parti
 enough (12 gyrations) to be caught running."""
 import fcntl
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, run_command, write, write_study_base  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("study_signals")
 run = run_command
 
-os.makedirs("mixes", exist_ok=True)
-shutil.copy(os.path.join(source, "examples/mixes/ca-0.7.toml"), "mixes/ca-0.7.toml")
-with open(os.path.join(source, "examples/study-base-sgc.toml")) as f:
-    # The study's process handling, not the contact physics: the bare Burgers law (the film's
-    # stone core would make every specimen 7x longer; tests/cli/run_sgc_film.py has the film).
-    base = f.read().replace("max_time_s = 1.0", "max_time_s = 0.3")
-    write("base.toml", base.replace("[contact.film]\n", "[contact.film]\nenabled = false\n"))
-    assert "enabled = false" in open("base.toml").read()
+write_study_base(source, [("max_time_s = 1.0", "max_time_s = 0.3")])
 write("plan.toml", """
 [study]
 base = "base.toml"

@@ -32,3 +32,22 @@ def write(name, text):
 
 def run_command(*args, env=None, timeout=600):
     return subprocess.run([*args], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def write_study_base(source, replacements=()):
+    """The chapter 7 study base (examples/study-base-sgc.toml and its ca-0.7 mix) for a study test,
+    in the working folder as base.toml and mixes/ca-0.7.toml, with `replacements` (old, new) made
+    in the scenario's text. The study's mechanics are under test, not the contact physics: the
+    film is turned off (the bare Burgers law's time step is 7x longer than the film's stone core
+    allows; tests/cli/run_sgc_film.py tests the film)."""
+    import os
+    import shutil
+    os.makedirs("mixes", exist_ok=True)
+    shutil.copy(os.path.join(source, "examples/mixes/ca-0.7.toml"), "mixes/ca-0.7.toml")
+    with open(os.path.join(source, "examples/study-base-sgc.toml")) as f:
+        base = f.read()
+    for old, new in [*replacements, ("[contact.film]\n", "[contact.film]\nenabled = false\n")]:
+        if old not in base:
+            raise ValueError(f"study base has no {old!r}")
+        base = base.replace(old, new)
+    return write("base.toml", base)

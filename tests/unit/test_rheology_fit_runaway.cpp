@@ -20,7 +20,7 @@ MasterCurve wlfCurve(double c1, double c2) {
 const std::vector<double> kThree = {4.0, 21.0, 37.0};
 constexpr double kLowestC2 = 21.0 - 4.0 + 1.0;
 
-TEST(FitRunaway, WlfLinearLimitIsNamedWithWhatToDo) {
+TEST(FitRunaway, WlfLinearLimitIsNamedWithTheRemedy) {
   // The constants of the report: C1 ≈ 2e7, C2 ≈ 1.5e8.
   const auto found = masterCurveRunaways(wlfCurve(2e7, 1.5e8), kThree, kLowestC2);
   ASSERT_EQ(found.size(), 1u);
