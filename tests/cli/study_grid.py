@@ -13,7 +13,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write, write_study_base  # noqa: E402
+from cli_support import Checks, run_command, write, write_study_base, write_study_plan  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("study_grid")
@@ -28,27 +28,7 @@ write_study_base(source, [
      "snapshot_gyrations = [0, 1, 2, 3]"),
     ("max_time_s = 1.0", "max_time_s = 0.3")])
 
-PLAN = """
-[study]
-base = "base.toml"
-replicates = 2
-seed = 100
-set = ["mix.cutoff_mm=9.5", "mold.height_mm=250"]
-air_voids = "skeleton"
-target_air_voids_pct = 38.0
-
-[factors.diameter_mm]
-key = "mold.diameter_mm"
-
-[factors.height_mm]
-key = "mix.specimen_height_mm"
-
-[grid]
-diameter_mm = [100, 125]
-height_mm = [60, 80]
-"""
-with open("plan.toml", "w") as f:
-    f.write(PLAN)
+PLAN = open(write_study_plan(replicates=2, seed=100)).read()
 
 
 

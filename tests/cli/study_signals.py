@@ -13,32 +13,15 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write, write_study_base  # noqa: E402
+from cli_support import Checks, run_command, write, write_study_base, write_study_plan  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("study_signals")
 run = run_command
 
 write_study_base(source, [("max_time_s = 1.0", "max_time_s = 0.3")])
-write("plan.toml", """
-[study]
-base = "base.toml"
-replicates = 1
-seed = 7
-set = ["mix.cutoff_mm=9.5", "mold.height_mm=250"]
-air_voids = "skeleton"
-target_air_voids_pct = 38.0
+write_study_plan(replicates=1, seed=7)
 
-[factors.diameter_mm]
-key = "mold.diameter_mm"
-
-[factors.height_mm]
-key = "mix.specimen_height_mm"
-
-[grid]
-diameter_mm = [100, 125]
-height_mm = [60, 80]
-""")
 
 
 def alive(pid):

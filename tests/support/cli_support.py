@@ -51,3 +51,27 @@ def write_study_base(source, replacements=()):
             raise ValueError(f"study base has no {old!r}")
         base = base.replace(old, new)
     return write("base.toml", base)
+
+
+def write_study_plan(replicates, seed):
+    """plan.toml for the study CLI tests: a 2 x 2 grid of mold diameter and specimen height on
+    write_study_base's base.toml, cut at 9.5 mm, each specimen taken at 38 % skeleton air voids."""
+    return write("plan.toml", f"""
+[study]
+base = "base.toml"
+replicates = {replicates}
+seed = {seed}
+set = ["mix.cutoff_mm=9.5", "mold.height_mm=250"]
+air_voids = "skeleton"
+target_air_voids_pct = 38.0
+
+[factors.diameter_mm]
+key = "mold.diameter_mm"
+
+[factors.height_mm]
+key = "mix.specimen_height_mm"
+
+[grid]
+diameter_mm = [100, 125]
+height_mm = [60, 80]
+""")

@@ -25,27 +25,26 @@ void requirePositive(const std::optional<double>& value, const char* flag) {
     throw InputError({"", flag, std::nullopt, "> 0"}, fmt::format("value is {:g}", *value));
 }
 
-BurgersLaw lawOf(const rheology::BurgersParameters& c) {
+// The element in the direct contact form (N/m, N·s/m), whatever the particles' radii.
+BurgersLawParameters directParameters(const rheology::BurgersParameters& c) {
   BurgersLawParameters p;
   p.scaleWithRadii = false;
   p.Km_N_per_m = c.maxwellStiffness;
   p.Cm_N_s_per_m = c.maxwellViscosity;
   p.Kk_N_per_m = c.kelvinStiffness;
   p.Ck_N_s_per_m = c.kelvinViscosity;
-  return BurgersLaw(p);
+  return p;
+}
+
+BurgersLaw lawOf(const rheology::BurgersParameters& c) {
+  return BurgersLaw(directParameters(c));
 }
 
 ContactModel modelOf(const ContactVerificationSettings& s) {
   if (s.filmThickness_m <= 0.0) return lawOf(s.contact);
-  BurgersLawParameters p;
-  p.scaleWithRadii = false;
-  p.Km_N_per_m = s.contact.maxwellStiffness;
-  p.Cm_N_s_per_m = s.contact.maxwellViscosity;
-  p.Kk_N_per_m = s.contact.kelvinStiffness;
-  p.Ck_N_s_per_m = s.contact.kelvinViscosity;
   StoneCoreParameters core;
   core.stiffness_N_per_m = s.coreStiffness_N_per_m;
-  return CoatedStoneLaw(p, {s.filmThickness_m, s.filmResidual_m}, core);
+  return CoatedStoneLaw(directParameters(s.contact), {s.filmThickness_m, s.filmResidual_m}, core);
 }
 
 // The relaxation element with the film's dashpot fluidity at a fixed compression u0.
