@@ -50,7 +50,27 @@ if(HMADEM_FUZZ)
   target_compile_options(hmadem_options INTERFACE -fsanitize=fuzzer-no-link
     -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_allowlist.txt)
 endif()
-target_include_directories(hmadem_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# The commit the program is built from (reports and summaries name it); refreshed when HEAD moves.
+find_package(Git QUIET)
+set(HMADEM_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=10
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_describe
+                  RESULT_VARIABLE git_failed OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_dir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT git_failed AND git_describe)
+    set(HMADEM_COMMIT ${git_describe})
+  endif()
+  if(git_dir AND EXISTS ${git_dir}/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${git_dir}/logs/HEAD)
+  endif()
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/src/hmadem/core/version.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/hmadem/core/version.hpp @ONLY)
+target_include_directories(hmadem_options INTERFACE ${PROJECT_SOURCE_DIR}/src
+                                                    ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(hmadem_options INTERFACE Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 
 add_subdirectory(src)

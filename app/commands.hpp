@@ -20,5 +20,6 @@ void addFitBurgersCommand(CLI::App& root, CommandRunner& runner);
 void addVoidsCommand(CLI::App& root, CommandRunner& runner);
 void addVerifyContactCommand(CLI::App& root, CommandRunner& runner);
 void addStudyCommand(CLI::App& root, CommandRunner& runner);
+void addReportCommand(CLI::App& root, CommandRunner& runner);
 
 }  // namespace hmadem::app

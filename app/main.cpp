@@ -6,13 +6,15 @@
 
 #include "commands.hpp"
 #include "hmadem/core/error.hpp"
+#include "hmadem/core/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App root{
       "hmadem: discrete element compaction of hot-mix asphalt (Superpave gyratory, vibratory and "
       "linear kneading compactors), mix volumetrics, mastic rheology and air-void analysis."};
   root.require_subcommand(1);
-  root.set_version_flag("--version", "hmadem 0.1.0");
+  root.set_version_flag("--version",
+                        fmt::format("hmadem {} (commit {})", hmadem::kVersion, hmadem::kCommit));
   hmadem::app::CommandRunner runner;
   // One line per subcommand file (see commands.hpp).
   hmadem::app::addRunCommand(root, runner);
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   hmadem::app::addVoidsCommand(root, runner);
   hmadem::app::addVerifyContactCommand(root, runner);
   hmadem::app::addStudyCommand(root, runner);
+  hmadem::app::addReportCommand(root, runner);
 
   try {
     root.parse(argc, argv);

@@ -28,6 +28,9 @@ hmadem_library(io DIRS io DEPENDS hmadem_engine tomlplusplus::tomlplusplus nlohm
 hmadem_library(protocol DIRS protocol study
                DEPENDS hmadem_engine hmadem_io hmadem_mix hmadem_analysis hmadem_rheology)
 
+# Reports: one HTML page of a run, study, voids or fit folder (`hmadem report`).
+hmadem_library(report DIRS report DEPENDS hmadem_protocol)
+
 # Studies across machines (`mpirun hmadem study`) when Open MPI is installed (libopenmpi-dev);
 # without it a study runs on one machine.
 # Only the C API is used (from C++): the deprecated C++ bindings are skipped.

@@ -100,4 +100,38 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
   return columns_[static_cast<std::size_t>(it - header_.begin())];
 }
 
+std::optional<std::size_t> CsvTextTable::find(const std::string& column) const {
+  const auto it = std::find(header.begin(), header.end(), column);
+  if (it == header.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+CsvTextTable readCsvText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, "", std::nullopt, "a readable CSV file"}, "cannot open file");
+  CsvTextTable table;
+  std::string line;
+  int lineNumber = 0;
+  while (std::getline(in, line)) {
+    ++lineNumber;
+    const std::string content = trim(line);
+    if (content.empty()) continue;
+    std::vector<std::string> fields = splitFields(content);
+    for (auto& field : fields) {
+      if (field.size() >= 2 && field.front() == '"' && field.back() == '"') {
+        field = field.substr(1, field.size() - 2);
+      }
+    }
+    if (table.header.empty()) {
+      table.header = std::move(fields);
+    } else if (fields.size() != table.header.size()) {
+      throw InputError({path, "", lineNumber, std::to_string(table.header.size()) + " fields"},
+                       "row has " + std::to_string(fields.size()) + " fields");
+    } else {
+      table.rows.push_back(std::move(fields));
+    }
+  }
+  return table;
+}
+
 }  // namespace hmadem::io

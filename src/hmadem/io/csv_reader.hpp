@@ -2,6 +2,7 @@
 // Reads a CSV file with a header row into named numeric columns. Errors name the file, the line
 // and the column (exit code 2 through InputError).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,16 @@ class CsvTable {
   std::vector<int> lines_;
   std::size_t rows_ = 0;
 };
+
+// A CSV file read as text cells, for tables that mix words and numbers (study.csv): the header
+// and every row, double quotes around a field removed. Throws InputError when the file cannot
+// be opened or a row's field count differs from the header's.
+struct CsvTextTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // Index of a column in the header; nullopt when absent.
+  std::optional<std::size_t> find(const std::string& column) const;
+};
+CsvTextTable readCsvText(const std::string& path);
 
 }  // namespace hmadem::io

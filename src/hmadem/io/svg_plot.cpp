@@ -77,6 +77,11 @@ std::string tickLabel(Scale scale, double t) {
 
 }  // namespace
 
+SvgChart& SvgChart::clipId(std::string id) {
+  clipId_ = std::move(id);
+  return *this;
+}
+
 SvgChart& SvgChart::title(std::string text) {
   title_ = std::move(text);
   return *this;
@@ -223,9 +228,9 @@ std::string SvgChart::svg() const {
       kTop + plotHeight / 2, escape(y_.label));
   // Series, clipped to the plot area.
   out += fmt::format(
-      "<clipPath id=\"plot\"><rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" "
-      "height=\"{:.1f}\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n",
-      kLeft, kTop, plotWidth, plotHeight);
+      "<clipPath id=\"{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3:.1f}\" "
+      "height=\"{4:.1f}\"/></clipPath>\n<g clip-path=\"url(#{0})\">\n",
+      clipId_, kLeft, kTop, plotWidth, plotHeight);
   const auto marker = [](int shape, double px, double py, const char* colour) {
     switch (shape % kMarkers) {
       case 0:

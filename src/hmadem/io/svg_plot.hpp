@@ -27,6 +27,8 @@ enum class Scale { Linear, Log10 };
 class SvgChart {
  public:
   SvgChart& title(std::string text);
+  // The id of the chart's clip path ("plot"): charts shown inline in one HTML page need their own.
+  SvgChart& clipId(std::string id);
   SvgChart& xAxis(std::string label, Scale scale = Scale::Linear);
   SvgChart& yAxis(std::string label, Scale scale = Scale::Linear);
   SvgChart& xRange(double low, double high);
@@ -67,6 +69,7 @@ class SvgChart {
   bool drawable(double x, double y) const;
 
   std::string title_;
+  std::string clipId_ = "plot";
   Axis x_, y_;
   int width_ = 800, height_ = 560;
   std::vector<Series> series_;

@@ -57,4 +57,18 @@ DustRange dustProportionRange(double nmas_mm) {
   return sameSieve(nmas_mm, 4.75) ? DustRange{0.9, 2.0} : DustRange{0.6, 1.2};
 }
 
+std::vector<GyratoryLevel> gyratoryLevels() {
+  return {{"< 0.3 million ESALs", 6, 50, 75, 91.5},
+          {"0.3 to < 3 million ESALs", 7, 75, 115, 90.5},
+          {"3 to < 30 million ESALs", 8, 100, 160, 89.0},
+          {">= 30 million ESALs", 9, 125, 205, 89.0}};
+}
+
+std::optional<GyratoryLevel> gyratoryLevelOf(int nIni, int nDes, int nMax) {
+  for (const GyratoryLevel& level : gyratoryLevels()) {
+    if (level.n_ini == nIni && level.n_des == nDes && level.n_max == nMax) return level;
+  }
+  return std::nullopt;
+}
+
 }  // namespace hmadem::mix

@@ -42,4 +42,21 @@ struct DustRange {
 };
 DustRange dustProportionRange(double nmas_mm);
 
+// The gyratory compaction levels of AASHTO R 35 (Table 1) with the %G_mm limits of M 323
+// (Table 6): the specimen must stay at or below `gmmAtNIni_max_pct` at N_ini, reach 96.0 % at
+// N_des (4 % air voids) and stay at or below 98.0 % at N_max.
+struct GyratoryLevel {
+  std::string traffic;  // "< 0.3 million ESALs", ...
+  int n_ini = 0;
+  int n_des = 0;
+  int n_max = 0;
+  double gmmAtNIni_max_pct = 0.0;
+  double gmmAtNDes_pct = 100.0 - kDesignAirVoids_pct;
+  double gmmAtNMax_max_pct = 98.0;
+};
+// The four levels, lightest traffic first.
+std::vector<GyratoryLevel> gyratoryLevels();
+// The level whose N_ini, N_des and N_max are these; nullopt when none is.
+std::optional<GyratoryLevel> gyratoryLevelOf(int nIni, int nDes, int nMax);
+
 }  // namespace hmadem::mix
