@@ -55,13 +55,13 @@ void addOverview(HtmlPage& page, const json& summary, const fs::path& dir) {
   if (numberAt(warnings, "count").value_or(0) > 0) {
     page.warning(
         fmt::format("{} warning(s) in log.txt, by kind below.", formatValue(warnings["count"])));
-    std::vector<std::vector<std::string>> rows;
+    std::vector<std::vector<std::string>> kinds;
     for (const auto& kind : warnings.value("kinds", json::array())) {
-      rows.push_back(
+      kinds.push_back(
           {formatValue(kind.value("kind", json())), formatValue(kind.value("key", json())),
            formatValue(kind.value("count", json())), formatValue(kind.value("first", json()))});
     }
-    page.table({"kind", "key", "count", "first message"}, rows);
+    page.table({"kind", "key", "count", "first message"}, kinds);
   }
 }
 
