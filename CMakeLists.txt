@@ -13,6 +13,7 @@ option(HMADEM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(HMADEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(HMADEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HMADEM_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(HMADEM_BUILD_PYTHON "Build the Python module (pybind11-dev) into build/<preset>/python" ON)
 option(HMADEM_FUZZ "Build the reader fuzz harnesses with libFuzzer (clang; the debug preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -24,13 +25,17 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenMP REQUIRED)
 
+# The libraries also link into the Python module (a shared object). GCC's semantic interposition
+# is turned off so that position-independent code inlines as the executables' code does.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # Compile options every hmadem target shares.
 add_library(hmadem_options INTERFACE)
 target_compile_options(hmadem_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
 # GCC 12 reports false -Wrestrict warnings inside libstdc++ string code at -O3 (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(hmadem_options INTERFACE -Wno-restrict)
+  target_compile_options(hmadem_options INTERFACE -Wno-restrict -fno-semantic-interposition)
 endif()
 if(HMADEM_WERROR)
   target_compile_options(hmadem_options INTERFACE -Werror)
@@ -75,6 +80,9 @@ target_link_libraries(hmadem_options INTERFACE Eigen3::Eigen fmt::fmt OpenMP::Op
 
 add_subdirectory(src)
 add_subdirectory(app)
+if(HMADEM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(HMADEM_BUILD_TESTS)
   enable_testing()

@@ -71,3 +71,12 @@ endif()
 
 # Fuzz harnesses of the readers, replayed over their seed and regression corpus (tests/fuzz).
 add_subdirectory(fuzz)
+
+# The Python module (python/, issue 19): pytest under the interpreter it was built for.
+if(HMADEM_PYTHON_DIR)
+  add_test(NAME python.module
+           COMMAND ${HMADEM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${HMADEM_PYTHON_DIR};HMADEM_BINARY=$<TARGET_FILE:hmadem>;HMADEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+endif()

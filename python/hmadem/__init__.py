@@ -1,0 +1,153 @@
+"""hmadem from Python: compact virtual asphalt specimens and read what the runs wrote.
+
+    import hmadem
+    run = hmadem.run("examples/sgc-small.toml", "out", set={"sgc.gyrations": 20}, threads=1)
+    run.summary["final"]["air_voids_pct"]      # summary.json as a dict
+    run.curve["gmm_pct"]                       # curve.csv, one numpy array per column
+    run.specimen.positions_mm                  # specimen.csv: (N, 3) centres, radii, bodies
+    run.report()                               # out/report.html, as `hmadem report out`
+
+Every file is read by the same C++ readers the command line uses. Bad input raises
+hmadem.InputError (a ValueError) naming .file, .key, .line and .expected, as the command line
+prints them before it exits with code 2.
+"""
+import json
+import math
+import os
+
+import numpy as np
+
+from . import _core
+from ._core import InputError
+
+__all__ = ["InputError", "RunFailed", "Run", "Specimen", "run", "open_run"]
+__version__ = _core.version
+commit = _core.commit
+
+
+class RunFailed(RuntimeError):
+    """A run that ended with a non-zero exit code: it went unstable (1), or, with strict=True,
+    gave a warning. `.run` is the folder as it was left (everything written is kept)."""
+
+    def __init__(self, exit_code, run_):
+        super().__init__(f"hmadem run ended with exit code {exit_code}; see {run_.directory}/log.txt")
+        self.exit_code = exit_code
+        self.run = run_
+
+
+class Specimen:
+    """The particles of specimen.csv: centres (mm), radii (mm) and the clump body of each
+    sphere (-1 for a lone sphere)."""
+
+    def __init__(self, path):
+        columns = _core.read_csv_columns(os.fspath(path))
+        self.path = os.fspath(path)
+        self.positions_mm = np.column_stack([columns["x_mm"], columns["y_mm"], columns["z_mm"]])
+        self.radii_mm = columns["radius_mm"]
+        self.bodies = columns["body"].astype(int) if "body" in columns else np.full(len(self.radii_mm), -1)
+
+    def __len__(self):
+        return len(self.radii_mm)
+
+
+class Run:
+    """A run folder written by `hmadem run` (or hmadem.run): its files are read when first asked
+    for."""
+
+    def __init__(self, directory):
+        self.directory = os.fspath(directory)
+        if not os.path.isfile(os.path.join(self.directory, "summary.json")):
+            raise InputError(f"{self.directory}: not a run folder (no summary.json)")
+        self._cache = {}
+
+    def _path(self, *parts):
+        return os.path.join(self.directory, *parts)
+
+    def _once(self, key, load):
+        if key not in self._cache:
+            self._cache[key] = load()
+        return self._cache[key]
+
+    @property
+    def summary(self):
+        """summary.json as a dict."""
+        return self._once("summary", lambda: json.loads(_core.read_json_text(self._path("summary.json"))))
+
+    @property
+    def curve(self):
+        """curve.csv: a dict of numpy arrays, one per column (time_s, cycle, height_mm, gmm_pct, ...)."""
+        return self._once("curve", lambda: _core.read_csv_columns(self._path("curve.csv")))
+
+    @property
+    def settle_curve(self):
+        """settle/curve.csv of a compaction run, or None."""
+        path = self._path("settle", "curve.csv")
+        return self._once("settle", lambda: _core.read_csv_columns(path) if os.path.exists(path) else None)
+
+    @property
+    def specimen(self):
+        """The final particles (specimen.csv) as a Specimen."""
+        return self._once("specimen", lambda: Specimen(self._path("specimen.csv")))
+
+    @property
+    def snapshots(self):
+        """snapshots/index.csv as a list of dicts (index, cycle, height_mm, specimen), each with
+        `path` to its specimen CSV; Specimen(row["path"]) reads one."""
+        def load():
+            index = self._path("snapshots", "index.csv")
+            if not os.path.exists(index):
+                return []
+            rows = _core.read_snapshot_index(index)
+            for row in rows:
+                row["path"] = self._path("snapshots", row["specimen"])
+            return rows
+        return self._once("snapshots", load)
+
+    def report(self, out=None, lab=None, force=False):
+        """Writes the HTML page of `hmadem report` (default: report.html in the run folder) and
+        returns its path; `lab` is a laboratory curve CSV (gyrations,gmm_pct)."""
+        out = os.fspath(out) if out is not None else self._path("report.html")
+        _core.write_report(self.directory, out, os.fspath(lab) if lab else "", force)
+        return out
+
+    def __repr__(self):
+        s = self.summary
+        return f"Run({self.directory!r}, protocol={s.get('protocol')!r}, status={s.get('status')!r})"
+
+
+def _toml_value(value):
+    """A Python value as the TOML text of a --set override."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "nan"
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise InputError(f"--set value {value!r}: expected a bool, number, string or list")
+
+
+def open_run(directory):
+    """A finished (or stopped) run folder."""
+    return Run(directory)
+
+
+def run(scenario, out, set=None, threads=1, force=False, strict=False):
+    """Runs a scenario file as `hmadem run SCENARIO -o OUT --threads N --set key=value ...` does
+    and returns the Run. `set` maps dotted scenario keys to values ({"sgc.gyrations": 20}).
+    Raises InputError before any work for bad input, RunFailed when the run ends with a
+    non-zero exit code (its files are kept)."""
+    overrides = [f"{key}={_toml_value(value)}" for key, value in (set or {}).items()]
+    code = _core.run_scenario(os.fspath(scenario), os.fspath(out), overrides, int(threads),
+                              bool(force), bool(strict))
+    result = Run(out)
+    if code != 0:
+        raise RunFailed(code, result)
+    return result

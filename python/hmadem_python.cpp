@@ -1,0 +1,105 @@
+// hmadem._core: the C++ library seen from Python (issue 19). Only thin calls live here: the
+// Python package (hmadem/__init__.py) builds the user's objects from them. Every file is read by
+// the same C++ reader the command line uses, so Python and the commands see the same numbers;
+// an InputError becomes hmadem.InputError (a ValueError) with the file, key, line and expected
+// range as attributes.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/core/version.hpp"
+#include "hmadem/io/csv_reader.hpp"
+#include "hmadem/io/lab_curve.hpp"
+#include "hmadem/io/summary_json.hpp"
+#include "hmadem/protocol/run_scenario.hpp"
+#include "hmadem/report/folder_report.hpp"
+#include "hmadem/study/run_folder.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+// Columns of a numeric CSV file, in header order, as numpy arrays.
+py::dict readCsvColumns(const std::string& path) {
+  const hmadem::io::CsvTable table = hmadem::io::CsvTable::read(path);
+  py::dict columns;
+  for (const std::string& name : table.header()) {
+    const std::vector<double>& values = table.column(name);
+    columns[py::str(name)] =
+        py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+  }
+  return columns;
+}
+
+std::string readJsonText(const std::string& path) {
+  return hmadem::io::readJsonFile(path).dump();
+}
+
+int runScenario(const std::string& scenario, const std::string& out,
+                const std::vector<std::string>& overrides, int threads, bool force, bool strict) {
+  hmadem::protocol::RunOptions options;
+  options.scenarioFile = scenario;
+  options.outputDir = out;
+  options.overrides = overrides;
+  options.threads = threads;
+  options.force = force;
+  options.strict = strict;
+  // A run takes minutes: let other Python threads go on meanwhile.
+  py::gil_scoped_release release;
+  return hmadem::protocol::runScenario(options);
+}
+
+py::list snapshotIndex(const std::string& path) {
+  py::list rows;
+  for (const auto& e : hmadem::study::readSnapshotIndex(path)) {
+    py::dict row;
+    row["index"] = e.index;
+    row["cycle"] = e.cycle;
+    row["height_mm"] = e.height_mm;
+    row["specimen"] = e.specimen;
+    rows.append(row);
+  }
+  return rows;
+}
+
+void writeFolderReport(const std::string& dir, const std::string& out, const std::string& lab,
+                       bool force) {
+  std::optional<hmadem::io::LabCurve> curve;
+  if (!lab.empty()) curve = hmadem::io::readLabCurve(lab);
+  hmadem::report::writeReport(out, hmadem::report::folderReportHtml(dir, curve), force);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "hmadem's C++ library (use the hmadem package, not this module)";
+  m.attr("version") = hmadem::kVersion;
+  m.attr("commit") = hmadem::kCommit;
+  static py::exception<hmadem::InputError> inputError(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const hmadem::InputError& e) {
+      // An instance of hmadem.InputError, so that the context can ride on it as attributes.
+      py::object error = py::reinterpret_borrow<py::object>(inputError.ptr())(e.what());
+      const auto& c = e.context();
+      error.attr("file") = c.file;
+      error.attr("key") = c.key;
+      error.attr("line") = c.line ? py::object(py::int_(*c.line)) : py::object(py::none());
+      error.attr("expected") = c.expected;
+      PyErr_SetObject(inputError.ptr(), error.ptr());
+    }
+  });
+  m.def("read_csv_columns", &readCsvColumns, py::arg("path"));
+  m.def("read_json_text", &readJsonText, py::arg("path"));
+  m.def("read_snapshot_index", &snapshotIndex, py::arg("path"));
+  m.def("run_scenario", &runScenario, py::arg("scenario"), py::arg("out"), py::arg("overrides"),
+        py::arg("threads"), py::arg("force"), py::arg("strict"));
+  m.def("write_report", &writeFolderReport, py::arg("dir"), py::arg("out"), py::arg("lab"),
+        py::arg("force"));
+}

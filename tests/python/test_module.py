@@ -1,0 +1,144 @@
+"""The Python module (issue 19) against the command line: the same files read to the same
+numbers, the same errors as hmadem.InputError with their file, key, line and range, and a run
+made from Python byte-identical to one made by `hmadem run` with the same thread count.
+
+Run by CTest (python.module) with PYTHONPATH at the build's python/ folder and HMADEM_BINARY,
+HMADEM_SOURCE_DIR set."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import hmadem
+
+BINARY = os.environ["HMADEM_BINARY"]
+SOURCE = os.environ["HMADEM_SOURCE_DIR"]
+
+SCENARIO = """
+[scenario]
+protocol = "sgc"
+seed = 5
+[mold]
+diameter_mm = 100.0
+height_mm = 150.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "burgers"
+[settle]
+max_time_s = 0.5
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+mass_scale = 25.0
+[sgc]
+gyrations = 3
+n_ini = 1
+n_des = 2
+n_max = 3
+target_inertial_number = 2e-2
+snapshot_gyrations = [0, 3]
+[output]
+record_interval_s = 0.05
+"""
+
+
+@pytest.fixture(scope="module")
+def scenario(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("scenario")
+    with open(os.path.join(SOURCE, "examples/mixes/superpave-19.toml")) as f:
+        mix = f.read()
+    mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 9.5")
+    mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 60.0")
+    (folder / "mix.toml").write_text(mix)
+    (folder / "sgc.toml").write_text(SCENARIO)
+    return folder / "sgc.toml"
+
+
+@pytest.fixture(scope="module")
+def python_run(scenario, tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs") / "python"
+    return hmadem.run(scenario, out, set={"sgc.speed_rpm": 30.0}, threads=1)
+
+
+def test_version_is_the_command_lines():
+    text = subprocess.run([BINARY, "--version"], capture_output=True, text=True).stdout
+    assert f"hmadem {hmadem.__version__} (commit {hmadem.commit})" in text
+
+
+def test_run_gives_the_summary_curve_specimen_and_snapshots(python_run):
+    s = python_run.summary
+    assert s["status"] == "done" and s["protocol"] == "sgc" and s["threads"] == 1
+    curve = python_run.curve
+    with open(os.path.join(python_run.directory, "curve.csv")) as f:
+        header = f.readline().strip().split(",")
+        rows = [list(map(float, line.split(","))) for line in f if line.strip()]
+    assert list(curve) == header
+    for k, name in enumerate(header):
+        assert isinstance(curve[name], np.ndarray)
+        np.testing.assert_array_equal(curve[name], [r[k] for r in rows])
+    assert curve["gmm_pct"][-1] == s["final"]["gmm_pct"]
+    assert curve["cycle"][-1] == 3
+    spec = python_run.specimen
+    assert spec.positions_mm.shape == (s["particles"], 3) and len(spec) == s["particles"]
+    assert np.all(spec.radii_mm > 0) and np.all(spec.bodies == -1)
+    # snapshot_gyrations [0, 3], then the run's own snapshot of its end state (gyration 3).
+    assert sorted({row["cycle"] for row in python_run.snapshots}) == [0, 3]
+    assert all(os.path.exists(row["path"]) for row in python_run.snapshots)
+    assert len(hmadem.Specimen(python_run.snapshots[-1]["path"])) == s["particles"]
+    assert python_run.settle_curve is not None and len(python_run.settle_curve["time_s"]) > 0
+
+
+def test_a_run_from_python_is_the_command_lines_run(python_run, scenario, tmp_path):
+    out = tmp_path / "cli"
+    done = subprocess.run([BINARY, "run", str(scenario), "-o", str(out), "--threads", "1",
+                           "--set", "sgc.speed_rpm=30.0"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    for name in ["curve.csv", "specimen.csv"]:
+        with open(out / name, "rb") as a, open(os.path.join(python_run.directory, name), "rb") as b:
+            assert a.read() == b.read(), name
+    cli = hmadem.open_run(out).summary
+    for key in ["final", "n_ini", "n_des", "n_max", "steps", "specimen", "sgc"]:
+        assert cli[key] == python_run.summary[key], key
+
+
+def test_bad_input_is_an_input_error_naming_file_key_and_range(scenario, tmp_path):
+    out = tmp_path / "bad"
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.run(scenario, out, set={"mold.diameter_mm": -5})
+    error = caught.value
+    assert isinstance(error, ValueError)
+    assert error.key == "mold.diameter_mm" and error.expected
+    cli = subprocess.run([BINARY, "run", str(scenario), "-o", str(tmp_path / "bad-cli"), "--set",
+                          "mold.diameter_mm=-5"], capture_output=True, text=True)
+    assert cli.returncode == 2
+    assert str(error) in cli.stderr
+    assert not out.exists() or not any(out.iterdir())
+    with pytest.raises(hmadem.InputError):
+        hmadem.open_run(tmp_path)
+    with pytest.raises(hmadem.InputError) as missing:
+        hmadem.Specimen(tmp_path / "none.csv")
+    assert missing.value.file.endswith("none.csv")
+
+
+def test_report_writes_the_page_of_hmadem_report(python_run, tmp_path):
+    lab = tmp_path / "lab.csv"
+    lab.write_text("gyrations,gmm_pct\n1,90\n3,95\n")
+    page = python_run.report(tmp_path / "page.html", lab=lab)
+    text = open(page).read()
+    assert "Against the laboratory curve" in text and "<svg" in text
+    lab.write_text("gyrations,gmm_pct\n1,190\n")
+    with pytest.raises(hmadem.InputError) as caught:
+        python_run.report(tmp_path / "bad.html", lab=lab)
+    assert caught.value.line == 2 and caught.value.key == "gmm_pct"
+
+
+def test_set_values_become_toml():
+    assert hmadem._toml_value(True) == "true"
+    assert hmadem._toml_value(20) == "20"
+    assert hmadem._toml_value(2.5e-5) == "2.5e-05"
+    assert hmadem._toml_value("sgc") == '"sgc"'
+    assert hmadem._toml_value([1, 2.5]) == "[1, 2.5]"
+    with pytest.raises(hmadem.InputError):
+        hmadem._toml_value({"a": 1})
