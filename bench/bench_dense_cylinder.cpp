@@ -2,7 +2,10 @@
 // 4.75–12.5 mm, density 2650 kg/m³, linear contacts (k_n = 2e4 N/m, e = 0.5, μ = 0.5) at
 // dt = 2e-5 s, local damping 0.3, settled under gravity, then pushed by a plate to a dense packing
 // (10 kPa) and held. Only the dense phase is timed: particle-steps per second (N × steps / wall
-// seconds) with 1 and 2 threads. N from HMADEM_BENCH_N (default 5000).
+// seconds) with 1 and 2 threads. N from HMADEM_BENCH_N (default 5000). HMADEM_BENCH_STACK=k
+// stacks k copies of that packing in one taller mold (the scale runs: 80,000 and 320,000
+// particles without an hours-long settle); HMADEM_BENCH_CACHE=<dir> keeps the prepared packing
+// in a file there between runs.
 // DenseCylinderBurgers times the same packing with the Burgers law (table 3.1, Superpave mastic at
 // 150 °C) for the cost per particle-step against the linear law (issue 3). Its contacts are far
 // stiffer (K_m = E1·(R_a+R_b) ≈ 3e5 N/m), so its inertial mass is scaled to keep dt = 2e-5 s
@@ -16,6 +19,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "dense_packing_store.hpp"
 #include "hmadem/core/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/scenario_reader.hpp"
@@ -29,7 +33,7 @@ using namespace hmadem;
 
 constexpr double kPlatePressure_Pa = 10e3;  // 177 N on the 150 mm plate, as the peer decks
 
-Simulation prepareDensePacking(int n) {
+Simulation prepareDensePacking(int n, const std::string& cacheFile) {
   const std::string scenario = fmt::format(R"(
 [scenario]
 seed = 2026
@@ -55,6 +59,11 @@ local_damping = 0.3
   const protocol::SceneDefinition definition = protocol::readSceneDefinition(reader);
   reader.finish();
   Simulation sim(protocol::buildScene(definition));
+  const double radius = 0.075;
+  if (!cacheFile.empty() && bench::loadPacking(sim, cacheFile, radius)) {
+    sim.run(500);  // the contacts' history, which the file does not keep
+    return sim;
+  }
   // Settle: fall until the kinetic energy is small (at most 3 s of simulated time).
   const double eRef = n * sim.scene().particles.mass[0] * 9.81 * 0.008;
   while (sim.scene().time < 3.0) {
@@ -63,7 +72,6 @@ local_damping = 0.3
   }
   // Push a plate down at 0.25 m/s until it carries 10 kPa, then hold it there.
   const double top = protocol::packingTop(sim.scene().particles, 0.0);
-  const double radius = 0.075;
   sim.scene().walls.push_back(makePlate(Vec3(0, 0, top + 0.002), -Vec3::UnitZ(), radius, radius));
   const std::size_t plate = sim.scene().walls.size() - 1;
   const double target = kPlatePressure_Pa * kPi * radius * radius;
@@ -71,6 +79,7 @@ local_damping = 0.3
   while (sim.scene().walls[plate].force.z() < target && sim.scene().time < 6.0) sim.step();
   sim.scene().walls[plate].velocity.setZero();
   sim.run(2000);
+  if (!cacheFile.empty()) bench::savePacking(sim, cacheFile);
   return sim;
 }
 
@@ -78,7 +87,17 @@ const Simulation& densePacking() {
   static std::optional<Simulation> prepared;
   if (!prepared) {
     const char* env = std::getenv("HMADEM_BENCH_N");
-    prepared.emplace(prepareDensePacking(env ? std::atoi(env) : 5000));
+    const char* cache = std::getenv("HMADEM_BENCH_CACHE");
+    const char* stack = std::getenv("HMADEM_BENCH_STACK");
+    const int n = env ? std::atoi(env) : 5000;
+    const std::string file =
+        cache ? fmt::format("{}/dense-cylinder-{}.bin", cache, n) : std::string();
+    prepared.emplace(prepareDensePacking(n, file));
+    const int copies = stack ? std::atoi(stack) : 1;
+    if (copies > 1) {
+      prepared.emplace(bench::stackedPacking(prepared->scene(), copies, 0.075));
+      prepared->run(500);  // the copies settle onto each other and carry their contacts
+    }
   }
   return *prepared;
 }
@@ -100,8 +119,12 @@ void timeSteps(benchmark::State& state, Simulation& sim) {
 
 void DenseCylinderStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
+  const double before = bench::residentBytes();
   Simulation sim = densePacking();
+  const double bytes = bench::residentBytes() - before;
   timeSteps(state, sim);
+  // The resident memory one simulation of this packing holds (its copy made here), per particle.
+  state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
 }
 
 void DenseCylinderBurgers(benchmark::State& state) {
