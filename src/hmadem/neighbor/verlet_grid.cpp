@@ -18,6 +18,10 @@ std::int32_t cellCoordinate(double x, double cell) {
 }  // namespace
 
 std::uint32_t VerletGrid::bucketOf(std::int32_t cx, std::int32_t cy, std::int32_t cz) const {
+  if (dense_) {
+    return static_cast<std::uint32_t>((cx - origin_.x()) + strideY_ * (cy - origin_.y()) +
+                                      strideZ_ * (cz - origin_.z()));
+  }
   // Teschner et al. 2003 spatial hash; the table size is a power of two.
   const auto h = (static_cast<std::uint32_t>(cx) * 73856093u) ^
                  (static_cast<std::uint32_t>(cy) * 19349663u) ^
@@ -34,6 +38,29 @@ void VerletGrid::chooseSizes(const std::vector<double>& radius) {
                                      : std::max(2.0 * rMin + skin_, (2.0 * rMax + skin_) / 8.0);
 }
 
+void VerletGrid::chooseBuckets(std::size_t entryCount) {
+  // The dense array when it has at most 8 cells per entry (a compact packing has about 1): each
+  // cell its own bucket, without hashing or collisions. A particle thrown far from the others
+  // makes the box huge: then the hash, whose size follows the entries.
+  Eigen::Vector3i low = Eigen::Vector3i::Zero(), high = Eigen::Vector3i::Zero();
+  for (std::size_t p = 0; p < lo_.size(); ++p) {
+    low = p == 0 ? lo_[p] : Eigen::Vector3i(low.cwiseMin(lo_[p]));
+    high = p == 0 ? hi_[p] : Eigen::Vector3i(high.cwiseMax(hi_[p]));
+  }
+  const Eigen::Matrix<std::int64_t, 3, 1> span =
+      (high - low).cast<std::int64_t>() + Eigen::Matrix<std::int64_t, 3, 1>::Ones();
+  const std::int64_t cells = span.prod();
+  dense_ = cells <= 8 * static_cast<std::int64_t>(std::max<std::size_t>(entryCount, 64));
+  if (dense_) {
+    origin_ = low;
+    strideY_ = span.x();
+    strideZ_ = span.x() * span.y();
+    bucketStart_.assign(static_cast<std::size_t>(cells) + 1, 0);
+  } else {
+    bucketStart_.assign(std::bit_ceil(std::max<std::size_t>(2 * entryCount, 64)) + 1, 0);
+  }
+}
+
 void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<double>& radius,
                        std::vector<ParticlePair>& pairs, double contactReach) {
   chooseSizes(radius);
@@ -41,7 +68,10 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
   const double halfSkin = 0.5 * (skin_ + contactReach);
 
   // Cell ranges of every particle's skin-inflated box.
-  std::vector<Eigen::Vector3i> lo(n), hi(n);
+  lo_.resize(n);
+  hi_.resize(n);
+  auto& lo = lo_;
+  auto& hi = hi_;
   std::size_t entryCount = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const double r = radius[p] + halfSkin;
@@ -53,9 +83,9 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
     entryCount += static_cast<std::size_t>(span.prod());
   }
 
-  // Counting sort of entries into hash buckets (bucketStart_ has one extra slot at the end).
-  const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(2 * entryCount, 64));
-  bucketStart_.assign(buckets + 1, 0);
+  // Counting sort of entries into buckets.
+  chooseBuckets(entryCount);
+  const std::size_t buckets = bucketStart_.size() - 1;
   for (std::size_t p = 0; p < n; ++p) {
     for (int x = lo[p].x(); x <= hi[p].x(); ++x) {
       for (int y = lo[p].y(); y <= hi[p].y(); ++y) {
@@ -65,7 +95,8 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
   }
   for (std::size_t b = 0; b < buckets; ++b) bucketStart_[b + 1] += bucketStart_[b];
   entries_.resize(entryCount);
-  std::vector<std::uint32_t> fill(bucketStart_.begin(), bucketStart_.end() - 1);
+  fill_.assign(bucketStart_.begin(), bucketStart_.end() - 1);
+  auto& fill = fill_;
   for (std::size_t p = 0; p < n; ++p) {
     for (int x = lo[p].x(); x <= hi[p].x(); ++x) {
       for (int y = lo[p].y(); y <= hi[p].y(); ++y) {
@@ -78,11 +109,11 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
 
   // Pairs, gathered per particle in index order so the list is the same for any thread count.
   const int threads = omp_get_max_threads();
-  std::vector<std::vector<ParticlePair>> perThread(static_cast<std::size_t>(threads));
+  perThread_.resize(std::max<std::size_t>(perThread_.size(), static_cast<std::size_t>(threads)));
+  for (auto& local : perThread_) local.clear();  // a region run on one thread fills only the first
 #pragma omp parallel num_threads(threads) if (static_cast <std::ptrdiff_t>(n) > kParallelThreshold)
   {
-    auto& local = perThread[static_cast<std::size_t>(omp_get_thread_num())];
-    local.clear();
+    auto& local = perThread_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
       const std::size_t first = local.size();
@@ -109,7 +140,10 @@ void VerletGrid::build(const std::vector<Vec3>& position, const std::vector<doub
     }
   }
   pairs.clear();
-  for (const auto& local : perThread) pairs.insert(pairs.end(), local.begin(), local.end());
+  for (int t = 0; t < threads; ++t) {
+    const auto& local = perThread_[static_cast<std::size_t>(t)];
+    pairs.insert(pairs.end(), local.begin(), local.end());
+  }
 
   reference_ = position;
   built_ = true;

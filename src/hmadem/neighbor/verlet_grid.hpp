@@ -56,6 +56,7 @@ class VerletGrid {
   };
   std::uint32_t bucketOf(std::int32_t cx, std::int32_t cy, std::int32_t cz) const;
   void chooseSizes(const std::vector<double>& radius);
+  void chooseBuckets(std::size_t entryCount);
 
   VerletGridSettings settings_;
   double skin_ = 0.0;
@@ -63,8 +64,17 @@ class VerletGrid {
   bool built_ = false;
   std::uint64_t builds_ = 0;
   std::vector<Vec3> reference_;
+  // Buckets: a dense cell array over the cells the boxes cover when it is small enough (no two
+  // cells share a bucket), otherwise a spatial hash. bucketStart_ has one extra slot at the end.
+  bool dense_ = false;
+  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();
+  std::int64_t strideY_ = 0, strideZ_ = 0;
   std::vector<std::uint32_t> bucketStart_;
   std::vector<Entry> entries_;
+  // Work buffers kept between builds (no allocation once they have grown).
+  std::vector<Eigen::Vector3i> lo_, hi_;
+  std::vector<std::uint32_t> fill_;
+  std::vector<std::vector<ParticlePair>> perThread_;
 };
 
 }  // namespace hmadem
