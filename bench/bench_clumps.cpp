@@ -9,8 +9,8 @@
 
 #include <random>
 
-#include "hmadem/core/clump_builder.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/clump_builder.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/motion/time_step.hpp"
 

@@ -16,7 +16,7 @@
 #include <cstdlib>
 #include <optional>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/motion/time_step.hpp"

@@ -21,7 +21,7 @@ hmadem_library(rheology DIRS rheology DEPENDS Ceres::ceres)
 hmadem_library(mix DIRS mix DEPENDS tomlplusplus::tomlplusplus)
 hmadem_library(analysis DIRS analysis DEPENDS Boost::headers)
 # The DEM engine: scene, walls, broad phase, contact laws, integration, wall drivers.
-hmadem_library(engine DIRS core geometry neighbor contact motion control DEPENDS hmadem_rheology)
+hmadem_library(engine DIRS core engine geometry neighbor contact motion control DEPENDS hmadem_rheology)
 # Files: scenario reader, CSV/JSON/VTK writers, checkpoints, progress.
 hmadem_library(io DIRS io DEPENDS hmadem_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # Protocols and studies tie everything together.

@@ -12,7 +12,7 @@ endif()
 
 # Every tests/{unit,physics,integration}/test_<module>_*.cpp is one GoogleTest executable. The
 # <module> word picks the library it links, so a test builds only what it exercises.
-set(engine_modules core geometry neighbor contact motion control)
+set(engine_modules core engine geometry neighbor contact motion control)
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.cpp)
 foreach(src IN LISTS test_srcs)

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "hmadem/analysis/sphere_volumes.hpp"
-#include "hmadem/core/simulation.hpp"
 #include "hmadem/core/units.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "hmadem/analysis/sphere_volumes.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/mix/mix_file.hpp"
 #include "hmadem/mix/specimen.hpp"

@@ -9,7 +9,7 @@
 
 #include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 
 namespace hmadem {

@@ -10,7 +10,7 @@
 #include <iostream>
 
 #include "../support/scene_builders.hpp"
-#include "hmadem/core/clump_builder.hpp"
+#include "hmadem/engine/clump_builder.hpp"
 #include "hmadem/motion/clump_integrator.hpp"
 
 namespace hmadem {

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "../support/scene_builders.hpp"
-#include "hmadem/core/clump_builder.hpp"
+#include "hmadem/engine/clump_builder.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/motion/time_step.hpp"
 

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "hmadem/core/scene.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/scene.hpp"
+#include "hmadem/engine/simulation.hpp"
 
 namespace hmadem::testing {
 

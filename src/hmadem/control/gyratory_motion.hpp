@@ -19,7 +19,7 @@
 
 #include <cstddef>
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 
 namespace hmadem::control {
 

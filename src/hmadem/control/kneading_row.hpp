@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "hmadem/control/apa_wheel.hpp"
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 
 namespace hmadem::control {
 

@@ -5,7 +5,7 @@
 // particle and size-dependent stiffness needs a margin, hence the default 0.2 (cf. PFC's and
 // YADE's PWaveTimeStep practice of 0.2–0.3).
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 
 namespace hmadem {
 

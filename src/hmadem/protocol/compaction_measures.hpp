@@ -4,7 +4,7 @@
 // that seats a platen on the settled packing before the compaction proper starts.
 
 #include "hmadem/control/servo_plate.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 
 namespace hmadem::protocol {
 

@@ -9,7 +9,7 @@
 #include "hmadem/contact/burgers_law.hpp"
 #include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/burgers_load_response.hpp"
 
 namespace hmadem::protocol {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/kneading_definition.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"

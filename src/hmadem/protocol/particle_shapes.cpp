@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <random>
 
-#include "hmadem/core/clump_builder.hpp"
+#include "hmadem/engine/clump_builder.hpp"
 #include "hmadem/io/clump_template_file.hpp"
 
 namespace hmadem::protocol {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 #include "hmadem/geometry/clump_shape.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/curve_writer.hpp"
 #include "hmadem/io/output_dir.hpp"
 #include "hmadem/io/progress.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "hmadem/core/error.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/run_estimate.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hmadem/contact/contact_model.hpp"
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
 #include "hmadem/protocol/film_setup.hpp"

@@ -11,7 +11,7 @@
 // more slowly at a √S times longer step. Settling only makes the loose packing the compaction
 // starts from; the scene's gravity, mass scale and time step are restored afterwards.
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/specimen_state.hpp"

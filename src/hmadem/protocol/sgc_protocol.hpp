@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"

@@ -3,7 +3,7 @@
 // implies. Without a mix the air voids are 1 − solid fraction of the simulated particles (the
 // ratios of fine aggregate and binder to coarse aggregate at 0); with a mix they follow eq. 4-1.
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 
 namespace hmadem::protocol {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/specimen_state.hpp"

@@ -1,4 +1,4 @@
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 
 #include <fmt/core.h>
 

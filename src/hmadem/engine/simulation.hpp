@@ -10,7 +10,7 @@
 
 #include "hmadem/contact/pair_contacts.hpp"
 #include "hmadem/contact/wall_contacts.hpp"
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
 
 namespace hmadem {

@@ -1,4 +1,4 @@
-#include "hmadem/core/clump_builder.hpp"
+#include "hmadem/engine/clump_builder.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 #include "hmadem/geometry/clump_shape.hpp"
 
 namespace hmadem {
