@@ -37,8 +37,8 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-CurveRow rowAt(double cycle, double airVoids_pct) {
-  CurveRow row;
+io::CurveRow rowAt(double cycle, double airVoids_pct) {
+  io::CurveRow row;
   row.cycle = cycle;
   row.air_voids_pct = airVoids_pct;
   row.gmm_pct = 100.0 - airVoids_pct;
@@ -47,7 +47,7 @@ CurveRow rowAt(double cycle, double airVoids_pct) {
 
 TEST(RunWarnings, ImpossibleDensityIsLoggedCountedAndNamesTheKey) {
   const std::string dir = freshDir("density");
-  RunOutput output(dir, false, {});
+  io::RunOutput output(dir, false, {});
   output.setDensityCheck(0.35, 0.19, "contact.burgers.E1_MPa");
   output.record(rowAt(0, 12.0));   // fine
   output.record(rowAt(1, -83.0));  // 183 % of G_mm: spheres fill 1.83/1.54 = 1.19 > 0.74
@@ -62,7 +62,7 @@ TEST(RunWarnings, ImpossibleDensityIsLoggedCountedAndNamesTheKey) {
   EXPECT_NE(log.find("[change contact.burgers.E1_MPa]"), std::string::npos) << log;
 
   // Spheres filling less than a sphere packing can: the eq. 4-1 ratios do not fit → the cut-off.
-  RunOutput misfit(freshDir("misfit"), false, {});
+  io::RunOutput misfit(freshDir("misfit"), false, {});
   misfit.setDensityCheck(2.1, 0.5, "contact.normal_stiffness_N_per_m");
   misfit.record(rowAt(0, -20.0));  // spheres fill 1.2 / 3.6 = 0.33
   ASSERT_EQ(misfit.warnings().kinds().size(), 1u);
@@ -73,7 +73,7 @@ TEST(RunWarnings, StrictExitsOneAndSummaryCountsThem) {
   RunOptions options;
   options.strict = true;
   const std::string dir = freshDir("strict");
-  RunOutput output(dir, false, {});
+  io::RunOutput output(dir, false, {});
   nlohmann::json summary = {{"status", "done"}};
   EXPECT_EQ(finishRun(output, summary, options, 0), 0);  // no warning: 0 even when strict
   output.warn("quasi_static", "sgc.target_inertial_number", "gyration 3 left ...");
@@ -93,29 +93,29 @@ TEST(RunWarnings, StrictExitsOneAndSummaryCountsThem) {
 }
 
 TEST(RunEstimate, PlanAndEstimateText) {
-  RunPlan plan;
+  io::RunPlan plan;
   plan.particles = 900;
   plan.stages = {{"settle", 30000, true, "settle.max_time_s 1 s / dt 3.3e-05 s"},
                  {"sgc", 150000, false, ""}};
-  EXPECT_EQ(describePlan(plan),
+  EXPECT_EQ(io::describePlan(plan),
             "plan: 900 particles; settle at most 3e+04 steps (settle.max_time_s 1 s / dt 3.3e-05 "
             "s); sgc 1.5e+05 steps");
   // 3000 steps/s: settle at most 10 s, sgc 50 s, 60 s in all.
-  EXPECT_EQ(describeEstimate(plan, 3000.0, 2.04, "settle"),
+  EXPECT_EQ(io::describeEstimate(plan, 3000.0, 2.04, "settle"),
             "estimate: 3e+03 steps/s measured over the first 2.0 s of settle: settle at most "
             "0:10, sgc 0:50; 1:00 in all at this rate or less (measured while the particles "
             "fall: the rest runs slower; the compaction is estimated again once measured)");
-  RunPlan compaction;
+  io::RunPlan compaction;
   compaction.stages = {{"sgc", 150000, false, ""}};
-  EXPECT_EQ(describeEstimate(compaction, 3000.0, 2.04, "gyrate"),
+  EXPECT_EQ(io::describeEstimate(compaction, 3000.0, 2.04, "gyrate"),
             "estimate: 3e+03 steps/s measured over the first 2.0 s of gyrate: sgc 0:50; 0:50 in "
             "all at this rate");
   // 10,000 of the 180,000 steps done in 20 s at 500 steps/s: 20 s + 170,000 / 500 = 360 s.
-  EXPECT_DOUBLE_EQ(projectedTotal_s(plan, 10000, 500.0, 20.0), 360.0);
-  EXPECT_DOUBLE_EQ(projectedTotal_s(plan, 200000, 500.0, 20.0), 20.0);  // stages ended early
-  EXPECT_EQ(describeRevision(500.0, 360.0, 20.0, 60.0),
+  EXPECT_DOUBLE_EQ(io::projectedTotal_s(plan, 10000, 500.0, 20.0), 360.0);
+  EXPECT_DOUBLE_EQ(io::projectedTotal_s(plan, 200000, 500.0, 20.0), 20.0);  // stages ended early
+  EXPECT_EQ(io::describeRevision(500.0, 360.0, 20.0, 60.0),
             "estimate revised: 500 steps/s now: 6:00 in all (5:40 left), not 1:00 as estimated");
-  EXPECT_EQ(clockTime(3723.0), "1:02:03");
+  EXPECT_EQ(io::clockTime(3723.0), "1:02:03");
   EXPECT_EQ(threadCount(1), "1 thread");
   EXPECT_EQ(threadCount(2), "2 threads");
 }

@@ -58,7 +58,7 @@ std::vector<control::KneadingPlate> layPlates(Scene& scene, const KneadingDefini
 }  // namespace
 
 KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneading,
-                               const KneadingFrame& frame, RunOutput& output) {
+                               const KneadingFrame& frame, io::RunOutput& output) {
   Scene& scene = sim.scene();
   const double gap = std::max(kneading.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
   control::KneadingRowParameters parameters;

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "hmadem/core/simulation.hpp"
+#include "hmadem/io/run_output.hpp"
 #include "hmadem/protocol/kneading_definition.hpp"
-#include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 
@@ -44,7 +44,7 @@ struct KneadingFrame {
 std::vector<std::string> kneadingCurveColumns();
 
 KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneading,
-                               const KneadingFrame& frame, RunOutput& output);
+                               const KneadingFrame& frame, io::RunOutput& output);
 
 // `hmadem run` for protocol "kneading" (settle, then compactKneading), writes summary.json.
 int runKneading(io::ScenarioReader& reader, const RunOptions& options);

@@ -27,8 +27,8 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
   CompactionOutputs outputs(options, kneadingCurveColumns(), "kneading", definition);
-  RunOutput& output = outputs.output;
-  RunOutput& settleOutput = outputs.settle;
+  io::RunOutput& output = outputs.output;
+  io::RunOutput& settleOutput = outputs.settle;
   const double area = definition.mold.crossSection_m2();
   output.log().print(
       "kneading: box {:.0f} x {:.0f} mm, {} plates, wheel {:.1f} N = {:.1f} kPa, speed setting "

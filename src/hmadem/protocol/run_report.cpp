@@ -85,9 +85,10 @@ std::string overlapKey(const SceneDefinition& definition) {
   return "[contact.film] (the mastic film that stops the creep), or contact.burgers.eta1_MPa_s";
 }
 
-RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction) {
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle,
+                    io::StagePlan compaction) {
   const Scene& scene = sim.scene();
-  RunPlan plan;
+  io::RunPlan plan;
   plan.particles = static_cast<std::int64_t>(scene.particles.size());
   // The settle stage steps √S longer (settle_stage.cpp, HeavierParticles).
   const double dt = scene.dt * std::sqrt(settle.massScale);
@@ -108,7 +109,7 @@ double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, do
   return dt;
 }
 
-int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
+int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
   const io::RunWarnings& warnings = output.warnings();
   summary["warnings"] = warnings.toJson();
   summary["strict"] = options.strict;
@@ -139,7 +140,7 @@ CompactionOutputs::CompactionOutputs(const RunOptions& options,
   output.log().print("{}", filmLogLine(definition.film));
 }
 
-void useMix(RunOutput& output, const SceneDefinition& definition) {
+void useMix(io::RunOutput& output, const SceneDefinition& definition) {
   output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
                          overlapKey(definition));
   for (const std::string& note : definition.mix.notes) {
@@ -154,16 +155,16 @@ void CompactionOutputs::useMix(const SceneDefinition& definition) {
                          overlapKey(definition));
 }
 
-void CompactionOutputs::announcePlan(const RunPlan& plan) {
-  output.log().line(describePlan(plan));
+void CompactionOutputs::announcePlan(const io::RunPlan& plan) {
+  output.log().line(io::describePlan(plan));
   settle.announcePlan(plan);
   // The compaction's own rate, once measured, re-estimates what is left.
-  RunPlan rest = plan;
+  io::RunPlan rest = plan;
   rest.stages.erase(rest.stages.begin());
   output.expectSteps(rest);
 }
 
-int reportInstability(const InstabilityError& error, RunOutput& output,
+int reportInstability(const InstabilityError& error, io::RunOutput& output,
                       nlohmann::json& summaryExtra) {
   output.log().print("error: run unstable: {}", error.what());
   fmt::print(stderr, "hmadem: run unstable: {}\n", error.what());

@@ -8,8 +8,8 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/simulation.hpp"
-#include "hmadem/protocol/run_estimate.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/io/run_estimate.hpp"
+#include "hmadem/io/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
@@ -52,14 +52,14 @@ struct CompactionOutputs {
   void useMix(const SceneDefinition& definition);
   // The plan in both logs and on the console; the settle stage, which runs first, measures the
   // rate for the first estimate, the compaction (whose contacts are more) for a second one.
-  void announcePlan(const RunPlan& plan);
-  RunOutput output;
-  RunOutput settle;
+  void announcePlan(const io::RunPlan& plan);
+  io::RunOutput output;
+  io::RunOutput settle;
 };
 
 // The mix reader's notes (what it assumed, mix::Mix::notes) to log.txt and the console, and the
 // density check against the run's eq. 4-1 ratios.
-void useMix(RunOutput& output, const SceneDefinition& definition);
+void useMix(io::RunOutput& output, const SceneDefinition& definition);
 
 // "1 thread", "2 threads".
 std::string threadCount(int threads);
@@ -70,7 +70,8 @@ std::string overlapKey(const SceneDefinition& definition);
 
 // The plan of a run told before it starts: the settle stage (at most settle.max_time_s at the
 // settle time step of `sim`), then `compaction` (none when its steps are 0).
-RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction);
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle,
+                    io::StagePlan compaction);
 // The compaction's time step before the settle has run: [engine] time_step_s, or the automatic
 // step of the scene at inertial mass scale `massScale` (what the run switches to after settle).
 double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale);
@@ -78,11 +79,11 @@ double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, do
 // The end of every run: summary.json gets `warnings` (count and kinds) and is written; the
 // warnings' one-line summary goes to the console and log.txt. Returns `code`, or 1 when
 // --strict and any warning was given (a failed quasi-static check, an impossible density, ...).
-int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code);
+int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code);
 
 // A run that went unstable: says so in log.txt and on stderr, marks `summaryExtra` with
 // status "unstable" and the message, and returns exit code 1 (files written so far are kept).
-int reportInstability(const InstabilityError& error, RunOutput& output,
+int reportInstability(const InstabilityError& error, io::RunOutput& output,
                       nlohmann::json& summaryExtra);
 
 }  // namespace hmadem::protocol

@@ -23,7 +23,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   const SettleDefinition settleDefinition = readSettle(reader);
   reader.finish();  // every key checked before any work starts
 
-  RunOutput output(options.outputDir, options.force, {});
+  io::RunOutput output(options.outputDir, options.force, {});
   output.log().print("hmadem run {} (protocol settle, seed {}, {})", options.scenarioFile,
                      definition.seed, threadCount(omp_get_max_threads()));
   output.log().print("{}", filmLogLine(definition.film));

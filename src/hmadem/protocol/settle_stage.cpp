@@ -68,7 +68,7 @@ class HeavierParticles {
 }  // namespace
 
 SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
-                    RunOutput& output) {
+                    io::RunOutput& output) {
   const HeavierParticles heavier(sim.scene(), definition.massScale);
   const Scene& scene = sim.scene();
   const double eRef = referenceEnergy(scene);

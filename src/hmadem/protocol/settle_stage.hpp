@@ -12,8 +12,8 @@
 // starts from; the scene's gravity, mass scale and time step are restored afterwards.
 
 #include "hmadem/core/simulation.hpp"
+#include "hmadem/io/run_output.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 
 namespace hmadem::protocol {
@@ -44,6 +44,6 @@ struct SpecimenFrame {
 };
 
 SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
-                    RunOutput& output);
+                    io::RunOutput& output);
 
 }  // namespace hmadem::protocol

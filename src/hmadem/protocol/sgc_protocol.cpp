@@ -69,7 +69,7 @@ std::string quasiStaticAdvice(const SgcDefinition& sgc) {
 }  // namespace
 
 SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& frame,
-                     RunOutput& output) {
+                     io::RunOutput& output) {
   Scene& scene = sim.scene();
   const control::GyratoryMotionParameters& gyration = sgc.gyration;
   const bool gyrate = gyration.angle_deg > 0.0;

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "hmadem/core/simulation.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/io/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
@@ -55,7 +55,7 @@ std::vector<std::string> sgcCurveColumns();
 
 // Places the top platen, preloads and gyrates. Writes rows and snapshots to `output`.
 SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& frame,
-                     RunOutput& output);
+                     io::RunOutput& output);
 
 // `hmadem run` for protocol "sgc" (settle, then compactSgc), writes summary.json.
 int runSgc(io::ScenarioReader& reader, const RunOptions& options);

@@ -54,8 +54,8 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   }
 
   CompactionOutputs outputs(options, sgcCurveColumns(), "sgc", definition);
-  RunOutput& output = outputs.output;
-  RunOutput& settleOutput = outputs.settle;
+  io::RunOutput& output = outputs.output;
+  io::RunOutput& settleOutput = outputs.settle;
   output.log().print(
       "sgc: {} mass scale {:.4g}, platen strain rate at most {:.3g} 1/s, angle {:.3g} deg, {:.3g} "
       "gyr/min, {} kinematics",

@@ -20,7 +20,7 @@ std::vector<std::string> vibratoryCurveColumns() {
 }
 
 VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vibratory,
-                                 const VibratoryFrame& frame, RunOutput& output) {
+                                 const VibratoryFrame& frame, io::RunOutput& output) {
   Scene& scene = sim.scene();
   // The head starts more than a skin above the packing, so the neighbour list sees it before it
   // touches anything (see Simulation::updateNeighbours).

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hmadem/core/simulation.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/io/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 #include "hmadem/protocol/vibratory_definition.hpp"
@@ -46,7 +46,7 @@ struct VibratoryFrame {
 std::vector<std::string> vibratoryCurveColumns();
 
 VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vibratory,
-                                 const VibratoryFrame& frame, RunOutput& output);
+                                 const VibratoryFrame& frame, io::RunOutput& output);
 
 // `hmadem run` for protocol "vibratory" (settle, then compactVibratory), writes summary.json.
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options);

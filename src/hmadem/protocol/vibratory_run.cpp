@@ -27,8 +27,8 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
 
   CompactionOutputs outputs(options, vibratoryCurveColumns(), "vibratory", definition);
-  RunOutput& output = outputs.output;
-  RunOutput& settleOutput = outputs.settle;
+  io::RunOutput& output = outputs.output;
+  io::RunOutput& settleOutput = outputs.settle;
   const double area = definition.mold.crossSection_m2();
   output.log().print(
       "vibratory: static {:.2f} kPa ({:.1f} N), vibration {:.1f} N ({}), {:.4g} vpm, head {:.3g} "

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace hmadem::protocol {
+namespace hmadem::io {
 
 struct StagePlan {
   std::string stage;    // "settle", "sgc", "vibratory", "kneading"
@@ -51,4 +51,4 @@ double projectedTotal_s(const RunPlan& plan, double doneSteps, double stepsPerSe
 std::string describeRevision(double stepsPerSecond, double total_s, double elapsed_s,
                              double previousTotal_s);
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::io

@@ -13,12 +13,12 @@
 #include "hmadem/io/curve_writer.hpp"
 #include "hmadem/io/output_dir.hpp"
 #include "hmadem/io/progress.hpp"
+#include "hmadem/io/run_estimate.hpp"
 #include "hmadem/io/run_log.hpp"
 #include "hmadem/io/run_warnings.hpp"
 #include "hmadem/io/snapshot_series.hpp"
-#include "hmadem/protocol/run_estimate.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::io {
 
 // One row of curve.csv: the contract columns, then the protocol's own extra columns.
 struct CurveRow {
@@ -90,4 +90,4 @@ class RunOutput {
   int revisions_ = 0;
 };
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::io

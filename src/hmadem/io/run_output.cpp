@@ -1,4 +1,4 @@
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/io/run_output.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include "hmadem/io/specimen_writer.hpp"
 #include "hmadem/io/vtk_writer.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::io {
 namespace {
 
 std::vector<std::string> allColumns(std::vector<std::string> extra) {
@@ -148,4 +148,4 @@ void RunOutput::writeSpecimen(const Scene& scene) {
   io::writeSpecimenCsv(dir_.file("specimen.csv"), viewOf(scene));
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::io

@@ -1,11 +1,11 @@
-#include "hmadem/protocol/run_estimate.hpp"
+#include "hmadem/io/run_estimate.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace hmadem::protocol {
+namespace hmadem::io {
 
 double RunPlan::steps() const {
   double total = 0.0;
@@ -64,4 +64,4 @@ std::string describeRevision(double stepsPerSecond, double total_s, double elaps
       clockTime(previousTotal_s));
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::io
