@@ -20,7 +20,7 @@
 #include <optional>
 
 #include "dense_packing_store.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/motion/time_step.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 
 namespace hmadem::bench {
