@@ -27,15 +27,21 @@ std::uint64_t hashState(const Particles& p) {
   return h;
 }
 
-std::uint64_t runWithThreads(int threads) {
+// perSide³ spheres; above 12³ (kParallelThreshold) the kernels run in parallel. The thread
+// governor is off unless asked for, so that two threads are really two.
+std::uint64_t runWithThreads(int threads, int perSide = 8, int steps = 3000,
+                             bool governor = false) {
   omp_set_num_threads(threads);
   Scene scene = testing::emptyScene(2e-6, Vec3(0, 0, -9.81), 0.3);
   scene.particleLaw = testing::linearLaw(1e5, 0.5, 0.5);
   scene.wallLaw = scene.particleLaw;
-  testing::addGasOfSpheres(scene, 8, 0.005, 2.05 * 0.005, 0.5, 11);
+  testing::addGasOfSpheres(scene, perSide, 0.005, 2.05 * 0.005, 0.5, 11);
   Simulation sim(std::move(scene));
-  sim.run(3000);
+  sim.threadGovernor().setEnabled(governor);
+  sim.run(static_cast<std::uint64_t>(steps));
   EXPECT_GT(sim.pairContacts().touching(), 0u);
+  EXPECT_GT(sim.neighborGrid().builds(), 1u);
+  EXPECT_EQ(omp_get_max_threads(), threads);  // the caller's count, also after a governed step
   return hashState(sim.scene().particles);
 }
 
@@ -46,6 +52,14 @@ TEST(Determinism, SameHashWithOneAndTwoThreads) {
   const std::uint64_t two = runWithThreads(2);
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, runWithThreads(1));  // and run to run
+}
+
+// 4,096 spheres: every kernel runs in its parallel branch.
+TEST(Determinism, SameHashWithOneAndTwoThreadsInTheParallelKernels) {
+  const std::uint64_t one = runWithThreads(1, 16, 1500);
+  EXPECT_EQ(one, runWithThreads(2, 16, 1500));
+  // The governor switches between one and two threads from step to step: the same state.
+  EXPECT_EQ(one, runWithThreads(2, 16, 1500, true));
 }
 
 }  // namespace hmadem

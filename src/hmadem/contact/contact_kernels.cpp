@@ -13,6 +13,7 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
   const auto& pairs = contacts.pairs();
   auto& history = contacts.history();
   auto& results = contacts.results();
+  auto& touching = contacts.touchingFlags();
   const auto& x = particles.position;
   const auto& v = particles.velocity;
   const auto& w = particles.angularVelocity;
@@ -31,7 +32,8 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
           const double reach = sum + film;
           const double distanceSquared = d.squaredNorm();
           if (distanceSquared >= reach * reach || distanceSquared == 0.0) {
-            if (history[k].active != 0) {  // a result is zero from the moment its pair separates
+            if (touching[k] != 0) {  // a result is zero from the moment its pair separates
+              touching[k] = 0;
               history[k].active = 0;
               results[k] = PairContactResult{};
             }
@@ -55,6 +57,7 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
           out.moment = -g.normal.cross(f.tangential);
           out.armI = armI;
           out.armJ = armJ;
+          touching[k] = 1;
         }
       },
       model);

@@ -4,14 +4,19 @@ namespace hmadem {
 
 void PairContacts::adopt(std::vector<ParticlePair>&& pairs, std::size_t particleCount) {
   // Both lists are sorted by (i, j): one merge carries every surviving contact's history.
-  std::vector<ContactHistory> history(pairs.size());
+  std::vector<ContactHistory>& history = spareHistory_;
+  history.assign(pairs.size(), ContactHistory{});
+  touching_.assign(pairs.size(), 0);
   std::size_t old = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     while (old < pairs_.size() && pairs_[old] < pairs[k]) ++old;
-    if (old < pairs_.size() && pairs_[old] == pairs[k]) history[k] = history_[old];
+    if (old < pairs_.size() && pairs_[old] == pairs[k]) {
+      history[k] = history_[old];
+      touching_[k] = history[k].active != 0 ? 1 : 0;
+    }
   }
-  pairs_ = std::move(pairs);
-  history_ = std::move(history);
+  pairs_.swap(pairs);
+  history_.swap(history);
   results_.assign(pairs_.size(), PairContactResult{});
 
   start_.assign(particleCount + 1, 0);
@@ -21,7 +26,8 @@ void PairContacts::adopt(std::vector<ParticlePair>&& pairs, std::size_t particle
   }
   for (std::size_t p = 0; p < particleCount; ++p) start_[p + 1] += start_[p];
   entries_.resize(2 * pairs_.size());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
+  auto& fill = fill_;
   for (std::uint32_t k = 0; k < pairs_.size(); ++k) {
     entries_[fill[pairs_[k].i]++] = 2 * k;
     entries_[fill[pairs_[k].j]++] = 2 * k + 1;

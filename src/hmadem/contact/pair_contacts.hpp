@@ -23,6 +23,8 @@ struct PairContactResult {
 class PairContacts {
  public:
   // Takes a freshly built sorted pair list, carrying over the history of pairs it already had.
+  // `pairs` is left holding the previous list, whose buffer the next build reuses (no
+  // allocation in a rebuild once the buffers have grown).
   void adopt(std::vector<ParticlePair>&& pairs, std::size_t particleCount);
 
   std::size_t size() const { return pairs_.size(); }
@@ -31,6 +33,12 @@ class PairContacts {
   const std::vector<ContactHistory>& history() const { return history_; }
   std::vector<PairContactResult>& results() { return results_; }
   const std::vector<PairContactResult>& results() const { return results_; }
+  // 1 where the pair may have a nonzero result (it touched at the last force computation; after
+  // a rebuild, history().active), one byte a pair: the force kernel reads this array, not the
+  // 104-byte history, of a pair that stays apart. (The gather does not skip on it: that branch,
+  // taken at random, cost more than the 64-byte read it saved.)
+  std::vector<std::uint8_t>& touchingFlags() { return touching_; }
+  const std::vector<std::uint8_t>& touchingFlags() const { return touching_; }
   // Pair entries of particle p: values are 2·pair + side (side 0: p is i, 1: p is j).
   std::uint32_t entryBegin(std::size_t p) const { return start_[p]; }
   std::uint32_t entryEnd(std::size_t p) const { return start_[p + 1]; }
@@ -42,8 +50,11 @@ class PairContacts {
   std::vector<ParticlePair> pairs_;
   std::vector<ContactHistory> history_;
   std::vector<PairContactResult> results_;
+  std::vector<std::uint8_t> touching_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> entries_;
+  std::vector<ContactHistory> spareHistory_;  // the previous history's buffer, reused
+  std::vector<std::uint32_t> fill_;
 };
 
 }  // namespace hmadem

@@ -15,13 +15,15 @@ Simulation::Simulation(Scene scene, VerletGridSettings neighbor)
     : scene_(std::move(scene)), grid_(neighbor) {}
 
 void Simulation::step() {
+  threads_.beginStep();
   driveWalls();
-  updateNeighbours();
+  const bool rebuilt = updateNeighbours();
   computeContactForces();
   applyContactForces();
   integrate();
   scene_.time += scene_.dt;
   ++scene_.step;
+  threads_.endStep(rebuilt);
 }
 
 void Simulation::driveWalls() {
@@ -39,16 +41,17 @@ void Simulation::driveWalls() {
   wallTravel_ += stepTravel;
 }
 
-void Simulation::updateNeighbours() {
+bool Simulation::updateNeighbours() {
   const Particles& particles = scene_.particles;
   // Pairs stay valid while no particle moved more than half the skin; wall candidates while a
   // particle's and the wall surface's motion together stay below the skin.
   if (grid_.hasList(particles.size())) {
-    const double moved = grid_.maxDisplacement(particles.position);
-    if (2.0 * moved <= grid_.skin() && moved + wallTravel_ <= grid_.skin()) return;
+    const double moved = scene_.bodies.empty() ? std::sqrt(movedSquared_)
+                                               : grid_.maxDisplacement(particles.position);
+    if (2.0 * moved <= grid_.skin() && moved + wallTravel_ <= grid_.skin()) return false;
   }
 
-  std::vector<ParticlePair> pairs;
+  std::vector<ParticlePair>& pairs = pairScratch_;  // the list before the last, its buffer reused
   const double particleFilm = filmThickness(scene_.particleLaw);
   grid_.build(particles.position, particles.radius, pairs, 2.0 * particleFilm);
   if (!scene_.bodies.empty()) {
@@ -62,6 +65,7 @@ void Simulation::updateNeighbours() {
       findWallCandidates(particles, scene_.walls, grid_.skin() + filmThickness(scene_.wallLaw)),
       particles.size());
   wallTravel_ = 0.0;
+  movedSquared_ = 0.0;
   wallReach_.assign(scene_.walls.size(), 0.0);
   for (std::size_t w = 0; w < scene_.walls.size(); ++w) {
     for (std::size_t p = 0; p < particles.size(); ++p) {
@@ -70,6 +74,7 @@ void Simulation::updateNeighbours() {
                                       particles.radius[p]);
     }
   }
+  return true;
 }
 
 void Simulation::computeContactForces() {
@@ -86,7 +91,7 @@ void Simulation::applyContactForces() {
 
 void Simulation::integrate() {
   const LeapfrogSettings settings{scene_.gravity, scene_.localDamping, scene_.inertialMassScale};
-  integrateLeapfrog(scene_.particles, settings, scene_.dt);
+  movedSquared_ = integrateLeapfrog(scene_.particles, settings, scene_.dt, &grid_.reference());
   if (!scene_.bodies.empty()) integrateClumps(scene_.bodies, scene_.particles, settings, scene_.dt);
 }
 

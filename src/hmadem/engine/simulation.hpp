@@ -11,6 +11,7 @@
 #include "hmadem/contact/pair_contacts.hpp"
 #include "hmadem/contact/wall_contacts.hpp"
 #include "hmadem/engine/scene.hpp"
+#include "hmadem/engine/thread_governor.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
 
 namespace hmadem {
@@ -33,6 +34,10 @@ class Simulation {
   const PairContacts& pairContacts() const { return pairs_; }
   const WallContacts& wallContacts() const { return wallContacts_; }
   const VerletGrid& neighborGrid() const { return grid_; }
+  // Chooses each step between the caller's OpenMP thread count and one thread (on by default;
+  // results are the same either way).
+  ThreadGovernor& threadGovernor() { return threads_; }
+  const ThreadGovernor& threadGovernor() const { return threads_; }
 
   double kineticEnergy() const;
   // Throws InstabilityError when a position or velocity is not finite.
@@ -40,7 +45,7 @@ class Simulation {
 
  private:
   void driveWalls();
-  void updateNeighbours();
+  bool updateNeighbours();  // true when it rebuilt the lists
   void computeContactForces();
   void applyContactForces();
   void integrate();
@@ -50,6 +55,11 @@ class Simulation {
   PairContacts pairs_;
   WallContacts wallContacts_;
   std::vector<WallDriver> drivers_;
+  ThreadGovernor threads_;
+  std::vector<ParticlePair> pairScratch_;
+  // Largest squared displacement since the last build, measured by the integration pass (free
+  // spheres; with clumps the grid measures it): positions change only in integrate().
+  double movedSquared_ = 0.0;
   double wallTravel_ = 0.0;  // bound on wall surface motion since the last neighbour build (m)
   std::vector<double> wallReach_;  // farthest particle from each wall's pose at the last build
 };

@@ -1,5 +1,6 @@
 #include "hmadem/motion/leapfrog.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hmadem/core/parallel.hpp"
@@ -7,15 +8,20 @@
 
 namespace hmadem {
 
-void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt) {
+double integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt,
+                         const std::vector<Vec3>* reference) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
   const double alpha = settings.localDamping;
   const double scale = settings.inertialMassScale;
-#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  const bool track = reference != nullptr && reference->size() == particles.size();
+  double maxSquared = 0.0;
+#pragma omp parallel for reduction(max : maxSquared) schedule(static) if (n > kParallelThreshold)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     if (particles.body[p] >= 0) continue;  // a clump member moves with its body
     if (particles.isFixed(p)) {
       particles.position[p] += dt * particles.velocity[p];
+      if (track)
+        maxSquared = std::max(maxSquared, (particles.position[p] - (*reference)[p]).squaredNorm());
       continue;
     }
     const double mass = particles.mass[p];
@@ -23,6 +29,8 @@ void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, d
     const Vec3 force = alpha > 0.0 ? dampedLocally(total, particles.velocity[p], alpha) : total;
     particles.velocity[p] += (dt / (scale * mass)) * force;
     particles.position[p] += dt * particles.velocity[p];
+    if (track)
+      maxSquared = std::max(maxSquared, (particles.position[p] - (*reference)[p]).squaredNorm());
 
     if (!particles.rotates(p)) continue;
     const Vec3 torque =
@@ -30,6 +38,7 @@ void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, d
                     : particles.torque[p];
     particles.angularVelocity[p] += (dt / (scale * particles.inertia[p])) * torque;
   }
+  return maxSquared;
 }
 
 double kineticEnergy(const Particles& particles, double inertialMassScale) {

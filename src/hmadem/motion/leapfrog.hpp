@@ -15,7 +15,10 @@ struct LeapfrogSettings {
 // Advances velocities from t − dt/2 to t + dt/2 and positions from t to t + dt. Particles with
 // kFixed keep their velocity and move with it. Clump members (body ≥ 0) are left to the body
 // stage (motion/clump_integrator.hpp).
-void integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt);
+// With `reference` (positions of the last neighbour build, one per particle) it also returns the
+// largest squared displacement from them of the particles it moved, in the same pass (0 without).
+double integrateLeapfrog(Particles& particles, const LeapfrogSettings& settings, double dt,
+                         const std::vector<Vec3>* reference = nullptr);
 
 // ½ Σ m_inertial v² + ½ Σ I_inertial ω² at the half step (J), free spheres only.
 double kineticEnergy(const Particles& particles, double inertialMassScale);

@@ -36,6 +36,8 @@ class VerletGrid {
   // particles), sorted by (i, j). Remembers the positions.
   void build(const std::vector<Vec3>& position, const std::vector<double>& radius,
              std::vector<ParticlePair>& pairs, double contactReach = 0.0);
+  // Positions at the last build (the integrator measures the displacement from them).
+  const std::vector<Vec3>& reference() const { return reference_; }
   // The largest displacement of a particle since the last build (m).
   double maxDisplacement(const std::vector<Vec3>& position) const;
   bool needsRebuild(const std::vector<Vec3>& position) const {
