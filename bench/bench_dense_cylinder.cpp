@@ -98,12 +98,19 @@ const Simulation& densePacking() {
       prepared.emplace(bench::stackedPacking(prepared->scene(), copies, 0.075));
       prepared->run(500);  // the copies settle onto each other and carry their contacts
     }
+    // HMADEM_BENCH_ORDER=morton|shuffled renumbers the particles (the memory-order lever).
+    if (const char* order = std::getenv("HMADEM_BENCH_ORDER")) {
+      prepared.emplace(bench::reorderedPacking(prepared->scene(), order));
+      prepared->run(500);
+    }
   }
   return *prepared;
 }
 
 void timeSteps(benchmark::State& state, Simulation& sim) {
   const auto n = static_cast<double>(sim.scene().particles.size());
+  // HMADEM_BENCH_FIXED_THREADS=1: always the benchmark's thread count (no fallback to one thread).
+  if (std::getenv("HMADEM_BENCH_FIXED_THREADS") != nullptr) sim.threadGovernor().setEnabled(false);
   for (auto _ : state) sim.step();
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -115,6 +122,7 @@ void timeSteps(benchmark::State& state, Simulation& sim) {
   state.counters["solid_fraction"] =
       protocol::totalParticleVolume(sim.scene().particles) / (area * top);
   state.counters["neighbour_builds"] = static_cast<double>(sim.neighborGrid().builds());
+  state.counters["one_thread_steps"] = static_cast<double>(sim.threadGovernor().reducedSteps());
 }
 
 void DenseCylinderStep(benchmark::State& state) {
@@ -147,6 +155,46 @@ BENCHMARK(DenseCylinderStep)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The same packing with the mastic film (CoatedStoneLaw, issue 13): the Burgers mastic of
+// DenseCylinderBurgers as 12 µm of film on each stone (2 µm left when the stones bear), the
+// default 1 GPa stone core; its inertial mass scaled, as for Burgers, to keep dt = 2e-5 s stable.
+void DenseCylinderCoated(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  Simulation sim = densePacking();
+  Scene& scene = sim.scene();
+  scene.particleLaw = CoatedStoneLaw(BurgersLawParameters{}, MasticFilmParameters{12e-6, 2e-6},
+                                     StoneCoreParameters{});
+  scene.wallLaw = scene.particleLaw;
+  const double unscaled = criticalTimeStep(scene);
+  scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
+  timeSteps(state, sim);
+  state.counters["inertial_mass_scale"] = scene.inertialMassScale;
+}
+
+BENCHMARK(DenseCylinderCoated)
+    ->Arg(1)
+    ->Iterations(3000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The scale runs (HMADEM_BENCH_STACK = 4, 16, 64 copies of the 5,000-sphere packing): fewer
+// steps, so that 320,000 particles take minutes.
+void DenseCylinderScale(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const double before = bench::residentBytes();
+  Simulation sim = densePacking();
+  const double bytes = bench::residentBytes() - before;
+  timeSteps(state, sim);
+  state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
+}
+
+BENCHMARK(DenseCylinderScale)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(300)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(DenseCylinderBurgers)
     ->Arg(1)
