@@ -110,7 +110,8 @@ void DenseCylinderBurgers(benchmark::State& state) {
   Scene& scene = sim.scene();
   scene.particleLaw = BurgersLaw(BurgersLawParameters{});
   scene.wallLaw = scene.particleLaw;
-  const double unscaled = criticalTimeStep(scene);
+  const double unscaled = criticalTimeStep(scene.particles, {scene.particleLaw, &scene.wallLaw},
+                                           scene.inertialMassScale);
   scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
   timeSteps(state, sim);
   state.counters["inertial_mass_scale"] = scene.inertialMassScale;

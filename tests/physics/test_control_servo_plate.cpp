@@ -55,7 +55,8 @@ Simulation columnPack() {
   scene.walls.push_back(makeBox(kSide, kSide, 0.05, Vec3::Zero(), "box"));
   scene.walls.push_back(
       makePlane(Vec3(0.0, 0.0, 6.0 * kRadius + 0.001), -Vec3::UnitZ(), "top platen"));
-  scene.dt = criticalTimeStep(scene, 0.2);
+  scene.dt = criticalTimeStep(scene.particles, {scene.particleLaw, &scene.wallLaw},
+                              scene.inertialMassScale, 0.2);
   return Simulation(std::move(scene));
 }
 

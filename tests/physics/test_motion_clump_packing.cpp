@@ -87,7 +87,10 @@ TEST(ClumpPacking, PouredClumpsPackLooserThanSpheresOfTheSameGradation) {
   Scene spheres = pouredLattice(false);
   Scene clumps = pouredLattice(true);
   // One time step for both: the clumps' (members carry a share of the mass, so it is smaller).
-  const double dt = std::min(criticalTimeStep(spheres, 0.2), criticalTimeStep(clumps, 0.2));
+  auto step = [](const Scene& s) {
+    return criticalTimeStep(s.particles, {s.particleLaw, &s.wallLaw}, s.inertialMassScale, 0.2);
+  };
+  const double dt = std::min(step(spheres), step(clumps));
   const Bed sphereBed = settle(std::move(spheres), dt);
   const Bed clumpBed = settle(std::move(clumps), dt);
   std::cout << "solid fraction: spheres " << sphereBed.fraction << " (top " << sphereBed.top

@@ -36,7 +36,8 @@ Rest dropOnPlane(double aspect, double tilt_deg) {
   const Quat q(Eigen::AngleAxisd(tilt - 0.5 * kPi, Vec3::UnitY()));
   const double halfLength = aspect * shape.radius[0] * de;
   addClump(scene, shape, Vec3(0, 0, halfLength + 0.002), de, density, q);
-  scene.dt = criticalTimeStep(scene, 0.2);
+  scene.dt = criticalTimeStep(scene.particles, {scene.particleLaw, &scene.wallLaw},
+                              scene.inertialMassScale, 0.2);
   Simulation sim(std::move(scene));
   sim.run(static_cast<std::uint64_t>(2.0 / sim.scene().dt));  // 2 s: falls, topples, settles
   const RigidBodies& b = sim.scene().bodies;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 
 namespace hmadem::protocol {
 
@@ -40,30 +41,43 @@ ContactOverlaps contactOverlaps(const Simulation& sim) {
   return out;
 }
 
-bool preloadServo(Simulation& sim, const control::ServoPlate& servo,
-                  const PreloadSettings& settings, double& time_s) {
-  Scene& scene = sim.scene();
-  const double start = scene.time;
-  const double target = settings.target_Pa;
-  const auto window =
-      std::max<std::uint64_t>(20, static_cast<std::uint64_t>(settings.window_s / scene.dt));
-  double sum = 0.0;
-  std::uint64_t n = 0;
-  while (scene.time - start < settings.maxTime_s) {
-    sim.step();
-    sum += servo.pressure_Pa(scene);
-    if (++n < window) continue;
-    sim.checkFinite();
-    const double mean = sum / static_cast<double>(n);
-    sum = 0.0;
-    n = 0;
-    if (std::abs(mean - target) <= settings.tolerance * target) {
-      time_s = scene.time - start;
-      return true;
+namespace {
+struct PreloadWindow {
+  double start = 0.0, sum = 0.0;
+  std::uint64_t n = 0, window = 20;
+};
+}  // namespace
+
+Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& settings,
+                   RunOutput& output, PreloadResult& result) {
+  auto w = std::make_shared<PreloadWindow>();
+  Stage stage;
+  stage.name = "preload";
+  stage.output = &output;
+  stage.begin = [=](Simulation& sim) {
+    w->start = sim.scene().time;
+    w->window =
+        std::max<std::uint64_t>(20, static_cast<std::uint64_t>(settings.window_s / sim.scene().dt));
+  };
+  stage.afterStep = [=](const Scene& scene) { w->sum += servo.pressure_Pa(scene); };
+  stage.clock = [=, &result](const Scene& scene) {
+    StepVerdict v;
+    result.time_s = scene.time - w->start;
+    if (++w->n >= w->window) {
+      v.check = true;
+      const double mean = w->sum / static_cast<double>(w->n);
+      w->sum = 0.0;
+      w->n = 0;
+      if (std::abs(mean - settings.target_Pa) <= settings.tolerance * settings.target_Pa) {
+        result.reached = true;
+        v.stop = "reached";
+        return v;
+      }
     }
-  }
-  time_s = scene.time - start;
-  return false;
+    if (result.time_s >= settings.maxTime_s) v.stop = "time";
+    return v;
+  };
+  return stage;
 }
 
 }  // namespace hmadem::protocol

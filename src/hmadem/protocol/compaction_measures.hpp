@@ -5,6 +5,7 @@
 
 #include "hmadem/control/servo_plate.hpp"
 #include "hmadem/core/simulation.hpp"
+#include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
 
@@ -28,9 +29,14 @@ struct PreloadSettings {
   double maxTime_s = 5.0;   // gives up after this long
 };
 
-// Steps `sim` (whose drivers already include `servo`) until the mean pressure over a window is
-// within the tolerance of the target. Returns whether it got there; `time_s` is the time taken.
-bool preloadServo(Simulation& sim, const control::ServoPlate& servo,
-                  const PreloadSettings& settings, double& time_s);
+struct PreloadResult {
+  bool reached = false;
+  double time_s = 0.0;  // time taken
+};
+
+// The preload stage: steps (the drivers already include `servo`) until the mean pressure over a
+// window is within the tolerance of the target ("reached") or the time is up ("time").
+Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& settings,
+                   RunOutput& output, PreloadResult& result);
 
 }  // namespace hmadem::protocol

@@ -1,8 +1,10 @@
 #include "hmadem/protocol/kneading_protocol.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <array>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 #include "hmadem/control/kneading_row.hpp"
 #include "hmadem/core/units.hpp"
@@ -57,113 +59,147 @@ std::vector<control::KneadingPlate> layPlates(Scene& scene, const KneadingDefini
 
 }  // namespace
 
-KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneading,
-                               const KneadingFrame& frame, RunOutput& output) {
-  Scene& scene = sim.scene();
-  const double gap = std::max(kneading.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
-  control::KneadingRowParameters parameters;
-  parameters.wheelLoad_N = kneading.wheelLoad_N;
-  const double g = -scene.gravity.z();
-  parameters.restLoad_N = kneading.plateWeight ? kneading.plateMass_kg * g : 0.0;
-  parameters.seatLoad_N = std::max(
-      parameters.restLoad_N, kneading.seatPressure_kPa * units::kPa * kneading.plateArea_m2());
-  parameters.plateArea_m2 = kneading.plateArea_m2();
-  parameters.gain = kneading.servoGain;
-  parameters.maxSpeed_mm_s = kneading.servoMaxSpeed_mm_s;
-  double largest = 0.0;
-  for (std::size_t p = 0; p < scene.particles.size(); ++p) {
-    largest = std::max(largest, scene.particles.radius[p]);
-  }
-  parameters.contactStiffness_N_per_m = maxStiffness(scene.wallLaw, 2.0 * largest);
-  parameters.plateWidth_m = kneading.plateWidth_mm * units::mm;
-  parameters.rowStart_m = -0.5 * parameters.plateWidth_m * kneading.plates;  // as layPlates
-  parameters.wheel.cyclePeriod_s = kneading.cyclePeriod_s;
-  // Seating: the wheel starts after seat_time_s; until then every plate is pushed by the seating
-  // load (at least its weight), so each comes down onto the particles under it.
-  parameters.wheel.startTime_s = scene.time + kneading.seatTime_s;
-  const double t0 = parameters.wheel.startTime_s;
-  const control::KneadingRow row(layPlates(scene, kneading, frame, gap), parameters);
-  sim.addWallDriver(row);
-  while (scene.time < t0) sim.step();
-  output.log().print(
-      "kneading: {} plates of {:.2f} mm seated for {:.3g} s; wheel load {:.1f} N ({:.1f} kPa), "
-      "{:.3g} s per cycle",
-      row.plateCount(), kneading.plateWidth_mm, kneading.seatTime_s, kneading.wheelLoad_N,
-      kneading.platePressure_kPa, kneading.cyclePeriod_s);
+namespace {
 
-  const double volume = totalParticleVolume(scene.particles);
-  const auto wallStart = std::chrono::steady_clock::now();
-  const std::uint64_t startStep = scene.step;
-  KneadingResult result;
-  double loadSum = 0.0;
+// The row of plates, made when they are laid.
+using Row = std::shared_ptr<std::optional<control::KneadingRow>>;
+
+// The plates laid on the packing and seated: until the wheel starts after seat_time_s every
+// plate is pushed by the seating load (at least its weight), so each comes down onto the
+// particles under it.
+Stage seat(const KneadingDefinition& kneading, const KneadingFrame& frame, RunOutput& output,
+           const Row& row) {
+  auto start = std::make_shared<double>(0.0);
+  Stage stage;
+  stage.name = "seat";
+  stage.output = &output;
+  stage.begin = [=, &kneading](Simulation& sim) {
+    Scene& scene = sim.scene();
+    const double gap = std::max(kneading.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
+    control::KneadingRowParameters parameters;
+    parameters.wheelLoad_N = kneading.wheelLoad_N;
+    const double g = -scene.gravity.z();
+    parameters.restLoad_N = kneading.plateWeight ? kneading.plateMass_kg * g : 0.0;
+    parameters.seatLoad_N = std::max(
+        parameters.restLoad_N, kneading.seatPressure_kPa * units::kPa * kneading.plateArea_m2());
+    parameters.plateArea_m2 = kneading.plateArea_m2();
+    parameters.gain = kneading.servoGain;
+    parameters.maxSpeed_mm_s = kneading.servoMaxSpeed_mm_s;
+    double largest = 0.0;
+    for (std::size_t p = 0; p < scene.particles.size(); ++p) {
+      largest = std::max(largest, scene.particles.radius[p]);
+    }
+    parameters.contactStiffness_N_per_m = maxStiffness(scene.wallLaw, 2.0 * largest);
+    parameters.plateWidth_m = kneading.plateWidth_mm * units::mm;
+    parameters.rowStart_m = -0.5 * parameters.plateWidth_m * kneading.plates;  // as layPlates
+    parameters.wheel.cyclePeriod_s = kneading.cyclePeriod_s;
+    parameters.wheel.startTime_s = scene.time + kneading.seatTime_s;
+    *start = parameters.wheel.startTime_s;
+    row->emplace(layPlates(scene, kneading, frame, gap), parameters);
+    sim.addWallDriver(**row);
+  };
+  auto seated = [=](const Scene& scene) {
+    StepVerdict v;
+    if (scene.time >= *start) v.stop = "seated";
+    return v;
+  };
+  stage.open = seated;
+  stage.clock = seated;
+  stage.end = [=, &kneading, &output](Simulation&, const std::string&) {
+    output.log().print(
+        "kneading: {} plates of {:.2f} mm seated for {:.3g} s; wheel load {:.1f} N ({:.1f} kPa), "
+        "{:.3g} s per cycle",
+        (**row).plateCount(), kneading.plateWidth_mm, kneading.seatTime_s, kneading.wheelLoad_N,
+        kneading.platePressure_kPa, kneading.cyclePeriod_s);
+  };
+  return stage;
+}
+
+// What a pass's row is measured from since the last row.
+struct PassMeasures {
+  double volume = 0.0, loadSum = 0.0;
   std::uint64_t samples = 0;
-  auto record = [&](int pass) {
-    sim.checkFinite();
-    PassState s;
-    s.pass = pass;
-    s.time_s = scene.time;
+  int done = 0, plate = 0;
+};
+
+Stage knead(const KneadingDefinition& kneading, const KneadingFrame& frame, RunOutput& output,
+            const Row& row) {
+  auto m = std::make_shared<PassMeasures>();
+  Stage stage;
+  stage.name = "knead";
+  stage.output = &output;
+  stage.begin = [=](Simulation& sim) { m->volume = totalParticleVolume(sim.scene().particles); };
+  stage.open = [](const Scene&) { return StepVerdict{true, false, true, 0.0, ""}; };
+  stage.beforeStep = [=](const Scene& scene) {
+    m->plate = (**row).parameters().wheel.plateUnderWheel(scene.time);
+  };
+  stage.afterStep = [=](const Scene& scene) {
+    m->loadSum += (**row).load_N(scene, m->plate);
+    ++m->samples;
+  };
+  stage.clock = [=, &kneading](const Scene& scene) {
+    const int now = (**row).parameters().wheel.pass(scene.time + 1e-9 * kneading.cyclePeriod_s);
+    const bool low = kneading.stopHeight_mm > 0.0 &&
+                     units::toMm((**row).height_m(scene, m->plate)) <= kneading.stopHeight_mm;
+    StepVerdict v;
+    if (now <= m->done && !low) return v;
+    m->done = now;
+    v.record = true;
+    v.cycle = now;
+    v.stop = low ? "height" : m->done >= kneading.passes ? "passes" : "";
+    return v;
+  };
+  // The mean height of the plates' bottom faces, with the lowest and the highest.
+  auto heights = [row](const Scene& scene) {
     double sum = 0.0, lo = 1e300, hi = -1e300;
-    for (int i = 0; i < row.plateCount(); ++i) {
-      const double z = row.height_m(scene, i);
+    for (int i = 0; i < (**row).plateCount(); ++i) {
+      const double z = (**row).height_m(scene, i);
       sum += z;
       lo = std::min(lo, z);
       hi = std::max(hi, z);
     }
-    const double h = sum / row.plateCount();
-    s.height_mm = units::toMm(h);
-    s.heightMin_mm = units::toMm(lo);
-    s.heightMax_mm = units::toMm(hi);
-    s.air_voids_pct = airVoidsPct(volume, frame.area_m2, h, frame.ratios);
-    s.wheelLoad_N = samples > 0 ? loadSum / static_cast<double>(samples) : 0.0;
-    s.pressure_kPa = units::toKPa(s.wheelLoad_N / kneading.plateArea_m2());
-    const double ke = sim.kineticEnergy();
-    output.record({scene.time,
-                   static_cast<double>(scene.step),
-                   static_cast<double>(pass),
-                   s.height_mm,
-                   s.air_voids_pct,
-                   100.0 - s.air_voids_pct,
-                   s.pressure_kPa,
-                   ke,
-                   {s.heightMin_mm, s.heightMax_mm, s.wheelLoad_N,
-                    static_cast<double>(row.parameters().wheel.plateUnderWheel(scene.time))}});
+    return std::array<double, 3>{sum / (**row).plateCount(), lo, hi};
+  };
+  stage.height_m = [heights](const Scene& scene) { return heights(scene)[0]; };
+  stage.row = [=, &kneading](Simulation& sim, double cycle) {
+    const Scene& scene = sim.scene();
+    const std::array<double, 3> h = heights(scene);
+    const double voids = airVoidsPct(m->volume, frame.area_m2, h[0], frame.ratios);
+    const double load = m->samples > 0 ? m->loadSum / static_cast<double>(m->samples) : 0.0;
+    return CurveRow{scene.time,
+                    static_cast<double>(scene.step),
+                    cycle,
+                    units::toMm(h[0]),
+                    voids,
+                    100.0 - voids,
+                    units::toKPa(load / kneading.plateArea_m2()),
+                    sim.kineticEnergy(),
+                    {units::toMm(h[1]), units::toMm(h[2]), load,
+                     static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time))}};
+  };
+  stage.recorded = [=, &output](Simulation&, const CurveRow& r) {
     output.log().print(
         "pass {}: height {:.3f} mm (plates {:.3f} to {:.3f}), air voids {:.3f} %, wheel {:.1f} N "
         "({:.1f} kPa)",
-        pass, s.height_mm, s.heightMin_mm, s.heightMax_mm, s.air_voids_pct, s.wheelLoad_N,
-        s.pressure_kPa);
-    output.showProgress(scene, "knead", static_cast<double>(pass) / kneading.passes, pass,
-                        s.height_mm, s.air_voids_pct, startStep, wallStart);
-    result.curve.push_back(s);
-    loadSum = 0.0;
-    samples = 0;
+        static_cast<int>(r.cycle), r.height_mm, r.extra[0], r.extra[1], r.air_voids_pct, r.extra[2],
+        r.pressure_kPa);
+    m->loadSum = 0.0;
+    m->samples = 0;
+    return std::string();
   };
+  stage.progress = [&kneading](const Scene&, double cycle) { return cycle / kneading.passes; };
+  return stage;
+}
 
-  record(0);
-  output.snapshot(scene, 0.0, result.curve.back().height_mm);
-  int done = 0;
-  while (true) {
-    const int plate = row.parameters().wheel.plateUnderWheel(scene.time);
-    sim.step();
-    loadSum += row.load_N(scene, plate);
-    ++samples;
-    const int now = row.parameters().wheel.pass(scene.time + 1e-9 * kneading.cyclePeriod_s);
-    const bool low = kneading.stopHeight_mm > 0.0 &&
-                     units::toMm(row.height_m(scene, plate)) <= kneading.stopHeight_mm;
-    if (now > done || low) {
-      done = now;
-      record(now);
-      if (low) {
-        result.stopReason = "height";
-        break;
-      }
-      if (done >= kneading.passes) {
-        result.stopReason = "passes";
-        break;
-      }
-    }
-  }
-  return result;
+}  // namespace
+
+std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const KneadingFrame& frame,
+                                  RunOutput& output) {
+  auto row = std::make_shared<std::optional<control::KneadingRow>>();
+  std::vector<Stage> stages;
+  stages.push_back(seat(kneading, frame, output, row));
+  stages.push_back(knead(kneading, frame, output, row));
+  return stages;
 }
 
 }  // namespace hmadem::protocol

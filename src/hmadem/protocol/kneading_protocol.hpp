@@ -10,29 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
 #include "hmadem/protocol/kneading_definition.hpp"
-#include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
-
-struct PassState {
-  int pass = 0;
-  double time_s = 0.0;
-  double height_mm = 0.0;      // mean height of the plates' bottom faces
-  double heightMin_mm = 0.0;   // lowest plate
-  double heightMax_mm = 0.0;   // highest plate
-  double air_voids_pct = 0.0;  // eq. 4-1 from the mean height over the box's cross-section
-  double pressure_kPa = 0.0;   // mean pressure under the loaded plate during the pass
-  double wheelLoad_N = 0.0;    // mean load the wheel put through its plate during the pass
-};
-
-struct KneadingResult {
-  std::vector<PassState> curve;  // pass 0 (after seating) first
-  std::string stopReason;
-};
 
 struct KneadingFrame {
   VoidsRatios ratios;
@@ -43,8 +26,11 @@ struct KneadingFrame {
 
 std::vector<std::string> kneadingCurveColumns();
 
-KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneading,
-                               const KneadingFrame& frame, RunOutput& output);
+// The stages after the settle: the plates laid on the packing and seated under a small load
+// ("seat"), then the wheel rolled back and forth over them ("knead"), one row per pass, until
+// the passes or the stop height.
+std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const KneadingFrame& frame,
+                                  RunOutput& output);
 
 // `hmadem run` for protocol "kneading" (settle, then compactKneading), writes summary.json.
 int runKneading(io::ScenarioReader& reader, const RunOptions& options);

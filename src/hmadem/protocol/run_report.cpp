@@ -4,12 +4,11 @@
 #include <omp.h>
 
 #include <cmath>
-#include <filesystem>
 #include <variant>
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
-#include "hmadem/motion/time_step.hpp"
+#include "hmadem/motion/density_scaling.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
@@ -89,23 +88,13 @@ RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan
   const Scene& scene = sim.scene();
   RunPlan plan;
   plan.particles = static_cast<std::int64_t>(scene.particles.size());
-  // The settle stage steps √S longer (settle_stage.cpp, HeavierParticles).
-  const double dt = scene.dt * std::sqrt(settle.massScale);
+  // The settle stage's heavier particles step √S longer.
+  const double dt = heavierParticles({scene.inertialMassScale, 1.0, scene.dt}, settle.massScale).dt;
   plan.stages.push_back(
       {"settle", std::ceil(settle.maxTime_s / dt), true,
        fmt::format("settle.max_time_s {:g} s / dt {:.3g} s", settle.maxTime_s, dt)});
   if (compaction.steps > 0.0) plan.stages.push_back(std::move(compaction));
   return plan;
-}
-
-double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale) {
-  if (definition.engine.timeStep_s > 0.0) return definition.engine.timeStep_s;
-  Scene& scene = sim.scene();
-  const double before = scene.inertialMassScale;
-  scene.inertialMassScale = massScale;
-  const double dt = criticalTimeStep(scene, definition.engine.timeStepSafety);
-  scene.inertialMassScale = before;
-  return dt;
 }
 
 int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
@@ -123,22 +112,6 @@ int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& opti
   return code;
 }
 
-namespace {
-std::string settleFolder(const std::string& outputDir) {
-  return (std::filesystem::path(outputDir) / "settle").string();
-}
-}  // namespace
-
-CompactionOutputs::CompactionOutputs(const RunOptions& options,
-                                     std::vector<std::string> curveColumns,
-                                     const std::string& protocol, const SceneDefinition& definition)
-    : output(options.outputDir, options.force, std::move(curveColumns)),
-      settle(settleFolder(options.outputDir), options.force, {}, output.sharedWarnings()) {
-  output.log().print("hmadem run {} (protocol {}, seed {}, {})", options.scenarioFile, protocol,
-                     definition.seed, threadCount(omp_get_max_threads()));
-  output.log().print("{}", filmLogLine(definition.film));
-}
-
 void useMix(RunOutput& output, const SceneDefinition& definition) {
   output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
                          overlapKey(definition));
@@ -146,21 +119,6 @@ void useMix(RunOutput& output, const SceneDefinition& definition) {
     output.log().print("mix: note: {}", note);
     output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));
   }
-}
-
-void CompactionOutputs::useMix(const SceneDefinition& definition) {
-  protocol::useMix(output, definition);
-  settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
-}
-
-void CompactionOutputs::announcePlan(const RunPlan& plan) {
-  output.log().line(describePlan(plan));
-  settle.announcePlan(plan);
-  // The compaction's own rate, once measured, re-estimates what is left.
-  RunPlan rest = plan;
-  rest.stages.erase(rest.stages.begin());
-  output.expectSteps(rest);
 }
 
 int reportInstability(const InstabilityError& error, RunOutput& output,

@@ -42,21 +42,6 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
                                  std::chrono::steady_clock::time_point start,
                                  const nlohmann::json& extra);
 
-// The two output folders of a compaction run (OUT and OUT/settle); writes its first log lines
-// (the run, the contact's film).
-struct CompactionOutputs {
-  CompactionOutputs(const RunOptions& options, std::vector<std::string> curveColumns,
-                    const std::string& protocol, const SceneDefinition& definition);
-  // Both folders check densities against the run's eq. 4-1 ratios; the mix reader's notes go to
-  // the console and log.txt.
-  void useMix(const SceneDefinition& definition);
-  // The plan in both logs and on the console; the settle stage, which runs first, measures the
-  // rate for the first estimate, the compaction (whose contacts are more) for a second one.
-  void announcePlan(const RunPlan& plan);
-  RunOutput output;
-  RunOutput settle;
-};
-
 // The mix reader's notes (what it assumed, mix::Mix::notes) to log.txt and the console, and the
 // density check against the run's eq. 4-1 ratios.
 void useMix(RunOutput& output, const SceneDefinition& definition);
@@ -71,10 +56,6 @@ std::string overlapKey(const SceneDefinition& definition);
 // The plan of a run told before it starts: the settle stage (at most settle.max_time_s at the
 // settle time step of `sim`), then `compaction` (none when its steps are 0).
 RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction);
-// The compaction's time step before the settle has run: [engine] time_step_s, or the automatic
-// step of the scene at inertial mass scale `massScale` (what the run switches to after settle).
-double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale);
-
 // The end of every run: summary.json gets `warnings` (count and kinds) and is written; the
 // warnings' one-line summary goes to the console and log.txt. Returns `code`, or 1 when
 // --strict and any warning was given (a failed quasi-static check, an impossible density, ...).

@@ -39,18 +39,10 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   io::RunSummary summary;
   summary.protocol = "settle";
   summary.particles = static_cast<std::int64_t>(sim.scene().particles.size());
-  nlohmann::json extra = nlohmann::json::object();
-  int code = 0;
   SettleResult result;
-  try {
-    result = settle(sim, settleDefinition, frame, output);
-  } catch (const InstabilityError& e) {
-    code = reportInstability(e, output, extra);
-  }
+  std::vector<Stage> stages{settleStage(settleDefinition, frame, output, result)};
+  const StagesOutcome outcome = runStages(sim, stages, output);
   const Scene& scene = sim.scene();
-  output.snapshot(scene, 0.0, units::toMm(result.height_m));
-  output.writeSpecimen(scene);
-  output.progress().finish();
 
   summary.steps = static_cast<std::int64_t>(scene.step);
   summary.wall_seconds =
@@ -59,7 +51,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   const double voids = airVoidsPct(volume, frame.area_m2, result.height_m, frame.ratios);
   summary.final = {units::toMm(result.height_m), voids, 100.0 - voids, 0.0};
   nlohmann::json json = io::toJson(summary);
-  json.update(extra);
+  json.update(outcome.status);
   if (!json.contains("status")) json["status"] = result.settled ? "settled" : "not_settled";
   json["time_step_s"] = scene.dt;
   json["simulated_time_s"] = scene.time;
@@ -77,7 +69,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",
                      summary.steps, summary.wall_seconds, units::toMm(result.height_m),
                      1.0 - voids / 100.0);
-  return finishRun(output, json, options, code);
+  return finishRun(output, json, options, outcome.code);
 }
 
 }  // namespace

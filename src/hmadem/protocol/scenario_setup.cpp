@@ -199,8 +199,8 @@ void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, Cont
 
 EngineSettings readEngine(io::ScenarioReader& reader) {
   EngineSettings e;
-  e.timeStep_s = reader.number("engine.time_step_s", Range::closed(0.0, 1e-2), 0.0);
-  e.timeStepSafety = reader.number("engine.time_step_safety", Range::openClosed(0.0, 1.0), 0.2);
+  e.timeStep.fixed_s = reader.number("engine.time_step_s", Range::closed(0.0, 1e-2), 0.0);
+  e.timeStep.safety = reader.number("engine.time_step_safety", Range::openClosed(0.0, 1.0), 0.2);
   e.localDamping = reader.number("engine.local_damping", Range::closedOpen(0.0, 1.0), 0.3);
   e.gravity_m_s2 = reader.number("engine.gravity_m_s2", Range::closed(0.0, 1000.0), 9.81);
   e.inertialMassScale = reader.number("engine.inertial_mass_scale", Range::closed(1.0, 1e12), 1.0);
@@ -281,10 +281,16 @@ Scene buildScene(const SceneDefinition& definition) {
   scene.gravity = Vec3(0.0, 0.0, -definition.engine.gravity_m_s2);
   scene.localDamping = definition.engine.localDamping;
   scene.inertialMassScale = definition.engine.inertialMassScale;
-  scene.dt = definition.engine.timeStep_s > 0.0
-                 ? definition.engine.timeStep_s
-                 : criticalTimeStep(scene, definition.engine.timeStepSafety);
+  scene.dt = timeStepAt(scene, definition.engine, scene.inertialMassScale);
   return scene;
+}
+
+StepLaws stepLaws(const Scene& scene) {
+  return {scene.particleLaw, scene.walls.empty() ? nullptr : &scene.wallLaw};
+}
+
+double timeStepAt(const Scene& scene, const EngineSettings& engine, double massScale) {
+  return chooseTimeStep(engine.timeStep, scene.particles, stepLaws(scene), massScale);
 }
 
 VerletGridSettings neighbourSettings(const EngineSettings& engine) {

@@ -11,6 +11,7 @@
 #include "hmadem/contact/contact_model.hpp"
 #include "hmadem/core/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/motion/time_step.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
 #include "hmadem/protocol/film_setup.hpp"
 #include "hmadem/protocol/particle_shapes.hpp"
@@ -39,8 +40,7 @@ struct ParticleDefinition {
 };
 
 struct EngineSettings {
-  double timeStep_s = 0.0;  // 0: automatic (criticalTimeStep)
-  double timeStepSafety = 0.2;
+  TimeStepRule timeStep;  // time_step_s (0: automatic) and time_step_safety
   double localDamping = 0.3;
   double gravity_m_s2 = 9.81;
   double inertialMassScale = 1.0;
@@ -87,6 +87,10 @@ SceneDefinition readSceneDefinition(io::ScenarioReader& reader);
 
 // Sizes sampled with the seed, placed without overlap in the mold, mold walls added, time step set.
 Scene buildScene(const SceneDefinition& definition);
+// The laws a scene's time step depends on (motion/time_step.hpp).
+StepLaws stepLaws(const Scene& scene);
+// The step of `scene`'s particles at inertial mass scale `massScale` under the [engine] rule.
+double timeStepAt(const Scene& scene, const EngineSettings& engine, double massScale);
 VerletGridSettings neighbourSettings(const EngineSettings& engine);
 
 }  // namespace hmadem::protocol

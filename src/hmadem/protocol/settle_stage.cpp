@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/key_order.hpp"
@@ -41,105 +41,105 @@ double referenceEnergy(const Scene& scene) {
   return n * (mass / n) * g * (diameter / n);
 }
 
-// Inertia and weight × S for the settle stage; the destructor puts the scene back.
-class HeavierParticles {
- public:
-  HeavierParticles(Scene& scene, double scale)
-      : scene_(scene), gravity_(scene.gravity), massScale_(scene.inertialMassScale), dt_(scene.dt) {
-    scene.gravity *= scale;
-    scene.inertialMassScale *= scale;
-    scene.dt *= std::sqrt(scale);  // every mass × S: every √(m/k) × √S
-  }
-  ~HeavierParticles() {
-    scene_.gravity = gravity_;
-    scene_.inertialMassScale = massScale_;
-    scene_.dt = dt_;
-  }
-  HeavierParticles(const HeavierParticles&) = delete;
-  HeavierParticles& operator=(const HeavierParticles&) = delete;
-
- private:
-  Scene& scene_;
-  Vec3 gravity_;
-  double massScale_;
-  double dt_;
+// What the stage measures from its start.
+struct SettleClock {
+  double eRef = 0.0;
+  std::uint64_t recordEvery = 1, snapshotEvery = 0, startStep = 0;
+  double startTime = 0.0, volume = 0.0;
 };
 
 }  // namespace
 
-SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
-                    RunOutput& output) {
-  const HeavierParticles heavier(sim.scene(), definition.massScale);
-  const Scene& scene = sim.scene();
-  const double eRef = referenceEnergy(scene);
-  const auto recordEvery = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(definition.recordInterval_s / scene.dt)));
-  const auto snapshotEvery =
-      definition.snapshotInterval_s > 0.0
-          ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(
-                                           std::llround(definition.snapshotInterval_s / scene.dt)))
-          : 0;
-  const double startTime = scene.time;
-  const std::uint64_t startStep = scene.step;
-  const auto wallStart = std::chrono::steady_clock::now();
-  const double volume = totalParticleVolume(scene.particles);
-
-  SettleResult result;
-  output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));
-  output.log().print(
-      "settle: {} particles, dt = {:.4g} s, mass and weight x {:.4g}, E_ref = {:.4g} J, criterion "
-      "KE < {:.3g} E_ref",
-      scene.particles.size(), scene.dt, definition.massScale, eRef, definition.kineticEnergyRatio);
-  while (true) {
-    sim.step();
-    const std::uint64_t done = scene.step - startStep;
-    const double elapsed = scene.time - startTime;
-    const bool last = elapsed >= definition.maxTime_s;
-    if (done % recordEvery != 0 && !last) {
-      if (snapshotEvery != 0 && done % snapshotEvery == 0) {
-        output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));
-      }
-      continue;
+Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, RunOutput& output,
+                  SettleResult& result) {
+  auto clock = std::make_shared<SettleClock>();
+  Stage stage;
+  stage.name = "settle";
+  stage.output = &output;
+  stage.scaling = [S = definition.massScale](const StepScaling& before) {
+    return heavierParticles(before, S);
+  };
+  stage.restoresScaling = true;
+  stage.begin = [=, &output](Simulation& sim) {
+    const Scene& scene = sim.scene();
+    clock->eRef = referenceEnergy(scene);
+    clock->recordEvery = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::llround(definition.recordInterval_s / scene.dt)));
+    clock->snapshotEvery = definition.snapshotInterval_s > 0.0
+                               ? std::max<std::uint64_t>(
+                                     1, static_cast<std::uint64_t>(
+                                            std::llround(definition.snapshotInterval_s / scene.dt)))
+                               : 0;
+    clock->startTime = scene.time;
+    clock->startStep = scene.step;
+    clock->volume = totalParticleVolume(scene.particles);
+    output.log().print(
+        "settle: {} particles, dt = {:.4g} s, mass and weight x {:.4g}, E_ref = {:.4g} J, "
+        "criterion KE < {:.3g} E_ref",
+        scene.particles.size(), scene.dt, definition.massScale, clock->eRef,
+        definition.kineticEnergyRatio);
+  };
+  stage.open = [](const Scene&) {
+    StepVerdict v;
+    v.snapshot = true;
+    return v;
+  };
+  stage.clock = [=](const Scene& scene) {
+    const std::uint64_t done = scene.step - clock->startStep;
+    const bool last = scene.time - clock->startTime >= definition.maxTime_s;
+    StepVerdict v;
+    if (done % clock->recordEvery != 0 && !last) {
+      v.snapshot = clock->snapshotEvery != 0 && done % clock->snapshotEvery == 0;
+      return v;
     }
-    sim.checkFinite();
-    const double ke = sim.kineticEnergy();
+    v.record = true;
+    if (last) v.stop = "max_time";
+    return v;
+  };
+  stage.height_m = [=](const Scene& scene) { return packingTop(scene.particles, frame.bottom_m); };
+  stage.row = [=](Simulation& sim, double) {
+    const Scene& scene = sim.scene();
     const double height = packingTop(scene.particles, frame.bottom_m);
-    const double voids = airVoidsPct(volume, frame.area_m2, height, frame.ratios);
+    const double voids = airVoidsPct(clock->volume, frame.area_m2, height, frame.ratios);
     const double pressure = -scene.walls[frame.bottomWall].force.z() / frame.area_m2;
-    output.record({scene.time,
-                   static_cast<double>(scene.step),
-                   0.0,
-                   units::toMm(height),
-                   voids,
-                   100.0 - voids,
-                   units::toKPa(pressure),
-                   ke,
-                   {}});
-    output.showProgress(scene, "settle", elapsed / definition.maxTime_s, 0.0, units::toMm(height),
-                        voids, startStep, wallStart);
-
-    result.kineticEnergyRatio = ke / eRef;
-    result.height_m = height;
-    result.time_s = elapsed;
-    if (elapsed >= definition.minTime_s &&
+    return CurveRow{scene.time,
+                    static_cast<double>(scene.step),
+                    0.0,
+                    units::toMm(height),
+                    voids,
+                    100.0 - voids,
+                    units::toKPa(pressure),
+                    sim.kineticEnergy(),
+                    {}};
+  };
+  stage.recorded = [=, &result](Simulation& sim, const CurveRow& row) -> std::string {
+    result.kineticEnergyRatio = row.kinetic_energy_J / clock->eRef;
+    result.height_m = packingTop(sim.scene().particles, frame.bottom_m);
+    result.time_s = sim.scene().time - clock->startTime;
+    if (result.time_s >= definition.minTime_s &&
         result.kineticEnergyRatio < definition.kineticEnergyRatio) {
       result.settled = true;
-      break;
+      return "at_rest";
     }
-    if (last) break;
-  }
-  if (result.settled) {
-    output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
-                       result.kineticEnergyRatio);
-  } else {
+    return "";
+  };
+  stage.progress = [=](const Scene& scene, double) {
+    return (scene.time - clock->startTime) / definition.maxTime_s;
+  };
+  stage.end = [=, &result, &output](Simulation&, const std::string&) {
+    if (result.settled) {
+      output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
+                         result.kineticEnergyRatio);
+      return;
+    }
     output.warn("not_settled", "settle.max_time_s",
                 fmt::format("settle did not reach KE/E_ref < {:.3g} within settle.max_time_s "
                             "{:.4g} s (now {:.3g}): the packing is still moving; "
                             "raise settle.max_time_s or settle.kinetic_energy_ratio",
                             definition.kineticEnergyRatio, definition.maxTime_s,
                             result.kineticEnergyRatio));
-  }
-  return result;
+  };
+  return stage;
 }
 
 }  // namespace hmadem::protocol

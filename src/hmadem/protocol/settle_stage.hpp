@@ -8,13 +8,13 @@
 // fall is unchanged (g stays g), the contacts are in effect S times softer against the weight
 // (overlaps S times larger), and the stable time step is √S times longer, so the pour costs √S
 // times fewer steps. Scaling the inertia alone would not help: the particles would fall √S times
-// more slowly at a √S times longer step. Settling only makes the loose packing the compaction
-// starts from; the scene's gravity, mass scale and time step are restored afterwards.
+// more slowly at a √S times longer step (motion/density_scaling.hpp, heavierParticles). Settling
+// only makes the loose packing the compaction starts from; the stage restores the scene's
+// gravity, mass scale and time step when it ends.
 
-#include "hmadem/core/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/run_output.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
 
@@ -43,7 +43,9 @@ struct SpecimenFrame {
   std::size_t bottomWall = 0;  // the wall whose vertical load is reported as pressure
 };
 
-SettleResult settle(Simulation& sim, const SettleDefinition& definition, const SpecimenFrame& frame,
-                    RunOutput& output);
+// The settle stage: a row every record interval (cycle 0), snapshots at the start and every
+// snapshot interval between rows; it ends at rest or at the time limit, filling `result`.
+Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, RunOutput& output,
+                  SettleResult& result);
 
 }  // namespace hmadem::protocol

@@ -6,6 +6,7 @@
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/key_order.hpp"
+#include "hmadem/motion/density_scaling.hpp"
 
 namespace hmadem::protocol {
 
@@ -97,26 +98,17 @@ double meanDiameter(const ParticleDefinition& particles) {
   return sum / static_cast<double>(particles.diameters_m.size());
 }
 
-double inertialNumber(double shearRate_1_s, double diameter_m, double density_kg_m3,
-                      double pressure_Pa, double massScale) {
-  if (pressure_Pa <= 0.0) return 0.0;
-  return shearRate_1_s * diameter_m * std::sqrt(massScale * density_kg_m3 / pressure_Pa);
-}
-
 double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
                              double massScale) {
-  const double perUnitRate =
-      inertialNumber(1.0, meanDiameter(scene.particles), scene.particles.density_kg_m3,
-                     sgc.servo.pressure_kPa * units::kPa, massScale);
-  return sgc.targetInertialNumber / perUnitRate;
+  return rateForInertialNumber(sgc.targetInertialNumber, meanDiameter(scene.particles),
+                               scene.particles.density_kg_m3, sgc.servo.pressure_kPa * units::kPa,
+                               massScale);
 }
 
 double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene) {
-  const double unscaled =
-      inertialNumber(designShearRate(sgc.gyration), meanDiameter(scene.particles),
-                     scene.particles.density_kg_m3, sgc.servo.pressure_kPa * units::kPa, 1.0);
-  const double ratio = sgc.targetInertialNumber / unscaled;
-  return std::clamp(ratio * ratio, 1.0, 1e12);
+  return massScaleForInertialNumber(sgc.targetInertialNumber, designShearRate(sgc.gyration),
+                                    meanDiameter(scene.particles), scene.particles.density_kg_m3,
+                                    sgc.servo.pressure_kPa * units::kPa);
 }
 
 }  // namespace hmadem::protocol

@@ -44,15 +44,13 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene);
 double designShearRate(const control::GyratoryMotionParameters& gyration);
 // Mean particle diameter (m).
 double meanDiameter(const ParticleDefinition& particles);
-// Inertial number I = γ̇ d √(S ρ / p) of a packing whose inertia is scaled by S.
-double inertialNumber(double shearRate_1_s, double diameter_m, double density_kg_m3,
-                      double pressure_Pa, double massScale);
-// The mass scale S ≥ 1 that gives the target inertial number at the design shear rate.
 // The fastest compression whose inertial number is the target at mass scale S (1/s):
 // ε̇ = I_target / (d̄·√(S·ρ/p)). With the automatic S this is the design shear rate itself.
 double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
                              double massScale);
 
+// The mass scale S ≥ 1 that gives the target inertial number at the design shear rate
+// (motion/density_scaling.hpp).
 double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene);
 
 }  // namespace hmadem::protocol

@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "hmadem/analysis/sphere_volumes.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/motion/density_scaling.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
@@ -68,149 +69,183 @@ std::string quasiStaticAdvice(const SgcDefinition& sgc) {
 
 }  // namespace
 
-SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& frame,
-                     RunOutput& output) {
-  Scene& scene = sim.scene();
-  const control::GyratoryMotionParameters& gyration = sgc.gyration;
-  const bool gyrate = gyration.angle_deg > 0.0;
-  const double lift_m =
-      frame.radius_m * std::tan(5.0 * units::deg) + 2.0 * sim.neighborGrid().skin();
-  if (gyrate && gyration.kinematics == GyrationKinematics::Real) {
-    // The tilted mold's lower rim rises by R·tan θ on one side: let the mold reach below the
-    // bottom platen so no gap opens there (the real mold also stands on the base plate).
-    const double height = std::get<CylinderWall>(scene.walls[kMold].shape).height;
-    scene.walls[kMold] =
-        makeCylinderMold(frame.radius_m, height + lift_m, Vec3(0.0, 0.0, -lift_m), "mold");
-  }
-  // The platen starts more than a skin above the packing, so the neighbour list sees it before
-  // it touches anything (see Simulation::updateNeighbours).
-  const double gap = std::max(sgc.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
-  const double top = packingTop(scene.particles, 0.0) + gap;
-  scene.walls.push_back(makePlane(Vec3(0.0, 0.0, top), -Vec3::UnitZ(), "top platen"));
+namespace {
 
+// The platen placed and loaded: the mold lengthened for the real kinematics' tilt, the top platen
+// more than a skin above the packing (so the neighbour list sees it before it touches anything,
+// see Simulation::updateNeighbours), the servo driving it.
+Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+                    SgcTally& tally) {
   const control::ServoPlate servo(kTopPlaten, sgc.servo);
-  sim.addWallDriver(servo);
-  SgcResult result;
   PreloadSettings preload;
   preload.target_Pa = sgc.servo.pressure_kPa * units::kPa;
   preload.window_s = 0.02 * sgc.gyration.period_s();
   preload.tolerance = sgc.preloadTolerance;
   preload.maxTime_s = sgc.preloadMaxTime_s;
-  result.preloaded = preloadServo(sim, servo, preload, result.preload_time_s);
-  if (!result.preloaded) {
-    output.warn(
-        "preload_not_reached", "sgc.preload_max_time_s",
-        fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
-                    sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s));
-  }
-  output.log().print("sgc: platen placed at {:.2f} mm, preload {} after {:.3g} s ({:.1f} kPa)",
-                     units::toMm(top), result.preloaded ? "reached" : "NOT reached",
-                     result.preload_time_s, units::toKPa(servo.pressure_Pa(scene)));
+  Stage stage = preloadStage(servo, preload, output, tally.preload);
+  auto top = std::make_shared<double>(0.0);
+  stage.begin = [=, &sgc, begin = std::move(stage.begin)](Simulation& sim) {
+    Scene& scene = sim.scene();
+    const control::GyratoryMotionParameters& gyration = sgc.gyration;
+    if (gyration.angle_deg > 0.0 && gyration.kinematics == GyrationKinematics::Real) {
+      // The tilted mold's lower rim rises by R·tan θ on one side: let the mold reach below the
+      // bottom platen so no gap opens there (the real mold also stands on the base plate).
+      const double lift_m =
+          frame.radius_m * std::tan(5.0 * units::deg) + 2.0 * sim.neighborGrid().skin();
+      const double height = std::get<CylinderWall>(scene.walls[kMold].shape).height;
+      scene.walls[kMold] =
+          makeCylinderMold(frame.radius_m, height + lift_m, Vec3(0.0, 0.0, -lift_m), "mold");
+    }
+    const double gap = std::max(sgc.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
+    *top = packingTop(scene.particles, 0.0) + gap;
+    scene.walls.push_back(makePlane(Vec3(0.0, 0.0, *top), -Vec3::UnitZ(), "top platen"));
+    sim.addWallDriver(servo);
+    begin(sim);
+  };
+  stage.end = [=, &sgc, &output, &tally](Simulation& sim, const std::string&) {
+    if (!tally.preload.reached) {
+      output.warn(
+          "preload_not_reached", "sgc.preload_max_time_s",
+          fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
+                      sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s));
+    }
+    output.log().print("sgc: platen placed at {:.2f} mm, preload {} after {:.3g} s ({:.1f} kPa)",
+                       units::toMm(*top), tally.preload.reached ? "reached" : "NOT reached",
+                       tally.preload.time_s, units::toKPa(servo.pressure_Pa(sim.scene())));
+  };
+  return stage;
+}
 
-  const double t0 = scene.time;
-  const double period = gyration.period_s();
-  if (gyrate && gyration.kinematics == GyrationKinematics::Real) {
-    const Vec3 pivot(0.0, 0.0, 0.5 * platenHeight(scene));  // the specimen's centre
-    sim.addWallDriver(control::MoldGyration(kMold, scene.walls[kMold].pose, pivot, gyration, t0));
-  } else if (gyrate) {
-    sim.addWallDriver(control::SeedPlateGyration(
-        kTopPlaten, scene.walls[kTopPlaten].pose.orientation, gyration, t0));
-  }
-
-  const double volume = totalParticleVolume(scene.particles);
-  const std::uint64_t startStep = scene.step;
-  const auto wallStart = std::chrono::steady_clock::now();
-  double pressureSum = servo.pressure_Pa(scene), work = 0.0, previousHeight = platenHeight(scene);
+// What a gyration's row is measured from since the last row.
+struct GyrationMeasures {
+  double t0 = 0.0, volume = 0.0, pressureSum = 0.0, work = 0.0, previousHeight = 0.0;
   std::uint64_t samples = 1;
-  auto record = [&](double cycle) {
-    sim.checkFinite();
-    GyrationState s;
-    s.gyration = static_cast<int>(std::floor(cycle + 1e-9));
-    s.time_s = scene.time;
+  int done = 0;
+};
+
+Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output, SgcTally& tally) {
+  const control::GyratoryMotionParameters& gyration = sgc.gyration;
+  const bool gyrate = gyration.angle_deg > 0.0;
+  const double period = gyration.period_s();
+  const control::ServoPlate servo(kTopPlaten, sgc.servo);
+  auto m = std::make_shared<GyrationMeasures>();
+  Stage stage;
+  stage.name = "gyrate";
+  stage.output = &output;
+  stage.wholeCycles = true;
+  stage.begin = [=](Simulation& sim) {
+    Scene& scene = sim.scene();
+    m->t0 = scene.time;
+    if (gyrate && gyration.kinematics == GyrationKinematics::Real) {
+      const Vec3 pivot(0.0, 0.0, 0.5 * platenHeight(scene));  // the specimen's centre
+      sim.addWallDriver(
+          control::MoldGyration(kMold, scene.walls[kMold].pose, pivot, gyration, m->t0));
+    } else if (gyrate) {
+      sim.addWallDriver(control::SeedPlateGyration(
+          kTopPlaten, scene.walls[kTopPlaten].pose.orientation, gyration, m->t0));
+    }
+    m->volume = totalParticleVolume(scene.particles);
+    m->pressureSum = servo.pressure_Pa(scene);
+    m->previousHeight = platenHeight(scene);
+  };
+  auto isSnapshot = [&sgc](double cycle) {
+    const int n = static_cast<int>(std::floor(cycle + 1e-9));
+    return std::find(sgc.snapshotGyrations.begin(), sgc.snapshotGyrations.end(), n) !=
+               sgc.snapshotGyrations.end() &&
+           cycle == std::floor(cycle);
+  };
+  stage.open = [=](const Scene&) { return StepVerdict{true, false, isSnapshot(0.0), 0.0, ""}; };
+  stage.afterStep = [=](const Scene& scene) {
+    m->work += wallPower(scene) * scene.dt;
+    m->pressureSum += servo.pressure_Pa(scene);
+    ++m->samples;
+  };
+  stage.clock = [=, &sgc](const Scene& scene) {
+    const int now = static_cast<int>(std::floor((scene.time - m->t0) / period + 1e-9));
+    const bool low =
+        sgc.stopHeight_mm > 0.0 && units::toMm(platenHeight(scene)) <= sgc.stopHeight_mm;
+    StepVerdict v;
+    if (now <= m->done && !low) return v;
+    m->done = now;
+    v.record = true;
+    v.cycle = low ? (scene.time - m->t0) / period : static_cast<double>(now);
+    v.snapshot = isSnapshot(v.cycle);
+    if (low) {
+      v.stop = "height";
+    } else if (m->done >= sgc.gyrations) {
+      v.stop = "gyrations";
+    }
+    return v;
+  };
+  stage.height_m = platenHeight;
+  stage.row = [=](Simulation& sim, double cycle) {
+    const Scene& scene = sim.scene();
     const double h = platenHeight(scene);
-    s.height_mm = units::toMm(h);
-    s.air_voids_pct = airVoidsPct(volume, frame.area_m2, h, frame.ratios);
-    s.air_voids_particles_pct = particleVoidsPct(scene, frame, h, gyration.kinematics);
-    const double pressure = pressureSum / static_cast<double>(std::max<std::uint64_t>(1, samples));
-    s.pressure_kPa = units::toKPa(pressure);
-    const double elapsed = scene.time - t0;
-    const double strainRate = elapsed > 0.0 ? std::abs(previousHeight - h) / (h * period) : 0.0;
+    const double voids = airVoidsPct(m->volume, frame.area_m2, h, frame.ratios);
+    const double pressure =
+        m->pressureSum / static_cast<double>(std::max<std::uint64_t>(1, m->samples));
+    const double elapsed = scene.time - m->t0;
+    const double strainRate = elapsed > 0.0 ? std::abs(m->previousHeight - h) / (h * period) : 0.0;
     const double theta = gyrate ? control::tiltAngle(gyration, elapsed) : 0.0;
     const double shearRate = 2.0 * kPi * gyration.frequency_Hz() * std::tan(theta) + strainRate;
-    s.inertial_number = inertialNumber(shearRate, frame.meanDiameter_m, frame.density_kg_m3,
-                                       pressure, scene.inertialMassScale);
     const double ke = sim.kineticEnergy();
-    s.kinetic_to_work = work > 0.0 ? ke / work : 0.0;
-    output.record({scene.time,
-                   static_cast<double>(scene.step),
-                   cycle,
-                   s.height_mm,
-                   s.air_voids_pct,
-                   100.0 - s.air_voids_pct,
-                   s.pressure_kPa,
-                   ke,
-                   {s.air_voids_particles_pct, s.inertial_number, s.kinetic_to_work,
-                    moldTilt(scene) / units::deg}});
+    return CurveRow{scene.time,
+                    static_cast<double>(scene.step),
+                    cycle,
+                    units::toMm(h),
+                    voids,
+                    100.0 - voids,
+                    units::toKPa(pressure),
+                    ke,
+                    {particleVoidsPct(scene, frame, h, gyration.kinematics),
+                     inertialNumber(shearRate, frame.meanDiameter_m, frame.density_kg_m3, pressure,
+                                    scene.inertialMassScale),
+                     m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg}};
+  };
+  stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const CurveRow& row) {
+    const double cycle = row.cycle, particleVoids = row.extra[0];
+    const double inertial = row.extra[1], kineticToWork = row.extra[2];
     if (cycle > 0.0) {
-      result.maxInertialNumber = std::max(result.maxInertialNumber, s.inertial_number);
-      result.maxKineticToWork = std::max(result.maxKineticToWork, s.kinetic_to_work);
-      if (s.inertial_number > sgc.warnInertialNumber || s.kinetic_to_work > sgc.warnKineticToWork) {
-        ++result.quasiStaticWarnings;
+      tally.maxInertialNumber = std::max(tally.maxInertialNumber, inertial);
+      tally.maxKineticToWork = std::max(tally.maxKineticToWork, kineticToWork);
+      if (inertial > sgc.warnInertialNumber || kineticToWork > sgc.warnKineticToWork) {
+        ++tally.quasiStaticWarnings;
         output.warn("quasi_static", quasiStaticKey(sgc),
                     fmt::format("gyration {} left the quasi-static regime (inertial number {:.3g} "
                                 "> {:.3g} or kinetic/work {:.3g} > {:.3g}): {}",
-                                s.gyration, s.inertial_number, sgc.warnInertialNumber,
-                                s.kinetic_to_work, sgc.warnKineticToWork, quasiStaticAdvice(sgc)));
+                                static_cast<int>(std::floor(cycle + 1e-9)), inertial,
+                                sgc.warnInertialNumber, kineticToWork, sgc.warnKineticToWork,
+                                quasiStaticAdvice(sgc)));
       }
     }
     // One impossible-density warning a row: the particle volumes are looked at when the height
     // alone did not already give one.
-    if (s.air_voids_pct >= 0.0) {
-      output.checkDensity(s.air_voids_particles_pct, cycle, "from the particle volumes");
+    if (row.air_voids_pct >= 0.0) {
+      output.checkDensity(particleVoids, cycle, "from the particle volumes");
     }
     output.log().print(
         "gyration {:.3g}: height {:.3f} mm, air voids {:.3f} % (particles {:.3f} %), "
         "{:.1f} kPa, I = {:.3g}, KE/W = {:.3g}",
-        cycle, s.height_mm, s.air_voids_pct, s.air_voids_particles_pct, s.pressure_kPa,
-        s.inertial_number, s.kinetic_to_work);
-    if (std::find(sgc.snapshotGyrations.begin(), sgc.snapshotGyrations.end(), s.gyration) !=
-            sgc.snapshotGyrations.end() &&
-        cycle == std::floor(cycle)) {
-      output.snapshot(scene, cycle, s.height_mm);
-    }
-    output.showProgress(scene, "gyrate", cycle / sgc.gyrations, cycle, s.height_mm, s.air_voids_pct,
-                        startStep, wallStart);
-    result.curve.push_back(s);
-    pressureSum = 0.0;
-    samples = 0;
-    work = 0.0;
-    previousHeight = h;
+        cycle, row.height_mm, row.air_voids_pct, particleVoids, row.pressure_kPa, inertial,
+        kineticToWork);
+    m->pressureSum = 0.0;
+    m->samples = 0;
+    m->work = 0.0;
+    m->previousHeight = platenHeight(sim.scene());
+    return std::string();
   };
+  stage.progress = [&sgc](const Scene&, double cycle) { return cycle / sgc.gyrations; };
+  return stage;
+}
 
-  record(0.0);
-  int done = 0;
-  while (true) {
-    sim.step();
-    work += wallPower(scene) * scene.dt;
-    pressureSum += servo.pressure_Pa(scene);
-    ++samples;
-    const int now = static_cast<int>(std::floor((scene.time - t0) / period + 1e-9));
-    const bool low =
-        sgc.stopHeight_mm > 0.0 && units::toMm(platenHeight(scene)) <= sgc.stopHeight_mm;
-    if (now > done || low) {
-      done = now;
-      record(low ? (scene.time - t0) / period : static_cast<double>(now));
-      if (low) {
-        result.stopReason = "height";
-        break;
-      }
-      if (done >= sgc.gyrations) {
-        result.stopReason = "gyrations";
-        break;
-      }
-    }
-  }
-  return result;
+}  // namespace
+
+std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+                             SgcTally& tally) {
+  std::vector<Stage> stages;
+  stages.push_back(preloadPlaten(sgc, frame, output, tally));
+  stages.push_back(gyrate(sgc, frame, output, tally));
+  return stages;
 }
 
 }  // namespace hmadem::protocol

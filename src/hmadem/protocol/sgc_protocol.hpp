@@ -6,13 +6,11 @@
 // Scene layout it expects (buildScene with a cylinder mold): walls[0] the bottom platen (plane
 // z = 0), walls[1] the mold. It adds walls[2], the top platen.
 
-#include <optional>
-
-#include "hmadem/core/simulation.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/protocol/compaction_measures.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
 
@@ -20,26 +18,12 @@ inline constexpr std::size_t kBottomPlaten = 0;
 inline constexpr std::size_t kMold = 1;
 inline constexpr std::size_t kTopPlaten = 2;
 
-// One gyration's record: what curve.csv holds and summary.json reports.
-struct GyrationState {
-  int gyration = 0;
-  double time_s = 0.0;
-  double height_mm = 0.0;
-  double air_voids_pct = 0.0;            // eq. 4-1 from the height, as SGC software does
-  double air_voids_particles_pct = 0.0;  // eq. 4-1 from particle volumes in the specimen
-  double pressure_kPa = 0.0;             // mean over the gyration
-  double inertial_number = 0.0;
-  double kinetic_to_work = 0.0;  // kinetic energy / work of the walls during the gyration
-};
-
-struct SgcResult {
-  std::vector<GyrationState> curve;  // gyration 0 (after preload) first
-  bool preloaded = false;
-  double preload_time_s = 0.0;
+// What the gyrations tally for summary.json besides their rows.
+struct SgcTally {
+  PreloadResult preload;
   double maxInertialNumber = 0.0;
   double maxKineticToWork = 0.0;
   int quasiStaticWarnings = 0;
-  std::string stopReason;
 };
 
 struct SgcFrame {
@@ -53,9 +37,11 @@ struct SgcFrame {
 // The curve.csv columns SGC adds to the contract columns.
 std::vector<std::string> sgcCurveColumns();
 
-// Places the top platen, preloads and gyrates. Writes rows and snapshots to `output`.
-SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& frame,
-                     RunOutput& output);
+// The stages after the settle: the top platen placed just above the packing and loaded by servo
+// ("preload"), then the gyrations ("gyrate"), one row per gyration, until N gyrations or the stop
+// height. Its rows' extra columns are sgcCurveColumns().
+std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+                             SgcTally& tally);
 
 // `hmadem run` for protocol "sgc" (settle, then compactSgc), writes summary.json.
 int runSgc(io::ScenarioReader& reader, const RunOptions& options);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -19,144 +18,166 @@ std::vector<std::string> vibratoryCurveColumns() {
   return {"max_pressure_kPa", "head_amplitude_mm", "lift_off_fraction", "kinetic_to_work"};
 }
 
-VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vibratory,
-                                 const VibratoryFrame& frame, RunOutput& output) {
-  Scene& scene = sim.scene();
-  // The head starts more than a skin above the packing, so the neighbour list sees it before it
-  // touches anything (see Simulation::updateNeighbours).
-  const double gap = std::max(vibratory.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
-  const double top = packingTop(scene.particles, 0.0) + gap;
-  const std::size_t head = scene.walls.size();
-  scene.walls.push_back(makePlane(Vec3(0.0, 0.0, top), -Vec3::UnitZ(), "compaction head"));
+namespace {
 
-  // One driver, two phases: the servo seats the head, then the force function drives it.
+// The head a servo seats, then a force function drives: one wall driver, two phases.
+using HeadDriver = std::shared_ptr<std::optional<control::ForcedPlate>>;
+
+// The head placed more than a skin above the packing (so the neighbour list sees it before it
+// touches anything, see Simulation::updateNeighbours) and seated by the servo.
+Stage seatHead(const VibratoryDefinition& vibratory, RunOutput& output, VibratoryTally& tally,
+               std::size_t head, const HeadDriver& forced) {
   const control::ServoPlate servo(head, vibratory.servo);
-  control::ForcedPlateParameters headParameters;
-  headParameters.mass_kg = vibratory.headMass_kg;
-  headParameters.inertialMassScale = scene.inertialMassScale;
-  headParameters.weight = vibratory.headWeight;
-  headParameters.gravity_m_s2 = -scene.gravity.z();
-  auto forced = std::make_shared<std::optional<control::ForcedPlate>>();
-  sim.addWallDriver([servo, forced](Scene& s) {
-    if (forced->has_value()) {
-      (**forced)(s);
-    } else {
-      servo(s);
-    }
-  });
-
-  VibratoryResult result;
   PreloadSettings preload;
   preload.target_Pa = vibratory.staticPressure_kPa * units::kPa;
   preload.window_s = 0.5 / vibratory.frequency_Hz();
   preload.tolerance = vibratory.preloadTolerance;
   preload.maxTime_s = vibratory.preloadMaxTime_s;
-  result.preloaded = preloadServo(sim, servo, preload, result.preload_time_s);
-  if (!result.preloaded) {
-    output.warn("preload_not_reached", "vibratory.preload_max_time_s",
-                fmt::format("the seating servo did not reach {:g} kPa within ±{:g} % in {:g} s",
-                            vibratory.staticPressure_kPa, 100.0 * vibratory.preloadTolerance,
-                            vibratory.preloadMaxTime_s));
-  }
-  output.log().print(
-      "vibratory: head placed at {:.2f} mm, static pressure {} after {:.3g} s ({:.1f} kPa)",
-      units::toMm(top), result.preloaded ? "reached" : "NOT reached", result.preload_time_s,
-      units::toKPa(servo.pressure_Pa(scene)));
+  Stage stage = preloadStage(servo, preload, output, tally.preload);
+  auto top = std::make_shared<double>(0.0);
+  stage.begin = [=, &vibratory, begin = std::move(stage.begin)](Simulation& sim) {
+    Scene& scene = sim.scene();
+    const double gap =
+        std::max(vibratory.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
+    *top = packingTop(scene.particles, 0.0) + gap;
+    scene.walls.push_back(makePlane(Vec3(0.0, 0.0, *top), -Vec3::UnitZ(), "compaction head"));
+    sim.addWallDriver([servo, forced](Scene& s) {
+      if (forced->has_value()) {
+        (**forced)(s);
+      } else {
+        servo(s);
+      }
+    });
+    begin(sim);
+  };
+  stage.end = [=, &vibratory, &output, &tally](Simulation& sim, const std::string&) {
+    if (!tally.preload.reached) {
+      output.warn("preload_not_reached", "vibratory.preload_max_time_s",
+                  fmt::format("the seating servo did not reach {:g} kPa within ±{:g} % in {:g} s",
+                              vibratory.staticPressure_kPa, 100.0 * vibratory.preloadTolerance,
+                              vibratory.preloadMaxTime_s));
+    }
+    output.log().print(
+        "vibratory: head placed at {:.2f} mm, static pressure {} after {:.3g} s ({:.1f} kPa)",
+        units::toMm(*top), tally.preload.reached ? "reached" : "NOT reached", tally.preload.time_s,
+        units::toKPa(servo.pressure_Pa(sim.scene())));
+  };
+  return stage;
+}
 
-  const double t0 = scene.time;
-  const double period = 1.0 / vibratory.frequency_Hz();
-  scene.walls[head].velocity.setZero();  // the servo let go: the head starts at rest
-  forced->emplace(head, headParameters, vibrationForce(vibratory, frame.area_m2, t0));
-  const control::ForcedPlate& driver = **forced;
-  output.log().print(
-      "vibratory: F(t) = {:.1f} N + {:.1f} N sin(2π {:.4g} Hz t), head {:.3g} kg (inertia × {:.4g})"
-      "{}",
-      driver.force().static_N, driver.force().amplitude_N, driver.force().frequency_Hz,
-      vibratory.headMass_kg, scene.inertialMassScale, vibratory.headWeight ? " + weight" : "");
-
-  const double volume = totalParticleVolume(scene.particles);
-  const auto wallStart = std::chrono::steady_clock::now();
-  const std::uint64_t startStep = scene.step;
-  const int totalCycles =
-      std::max(1, static_cast<int>(std::ceil(vibratory.time_s / period - 1e-9)));
-  double reactionSum = 0.0, reactionMax = 0.0, work = 0.0;
-  double zMin = scene.walls[head].pose.position.z(), zMax = zMin;
+// What a row is measured from since the last row.
+struct VibrationMeasures {
+  double t0 = 0.0, volume = 0.0, nextSnapshot = 0.0;
+  double reactionSum = 0.0, reactionMax = 0.0, work = 0.0, zMin = 0.0, zMax = 0.0;
   std::uint64_t samples = 0, free = 0;
-  double nextSnapshot = vibratory.snapshotInterval_s;
-  auto record = [&](double cycle) {
-    sim.checkFinite();
-    VibrationState s;
-    s.cycle = cycle;
-    s.time_s = scene.time;
+  int done = 0, totalCycles = 1;
+};
+
+Stage vibrate(const VibratoryDefinition& vibratory, const VibratoryFrame& frame, RunOutput& output,
+              std::size_t head, const HeadDriver& forced) {
+  const double period = 1.0 / vibratory.frequency_Hz();
+  const control::ServoPlate servo(head, vibratory.servo);
+  auto m = std::make_shared<VibrationMeasures>();
+  Stage stage;
+  stage.name = "vibrate";
+  stage.output = &output;
+  stage.begin = [=, &vibratory, &output](Simulation& sim) {
+    Scene& scene = sim.scene();
+    m->t0 = scene.time;
+    control::ForcedPlateParameters parameters;
+    parameters.mass_kg = vibratory.headMass_kg;
+    parameters.inertialMassScale = scene.inertialMassScale;
+    parameters.weight = vibratory.headWeight;
+    parameters.gravity_m_s2 = -scene.gravity.z();
+    scene.walls[head].velocity.setZero();  // the servo let go: the head starts at rest
+    forced->emplace(head, parameters, vibrationForce(vibratory, frame.area_m2, m->t0));
+    const control::VibrationForce& f = (**forced).force();
+    output.log().print(
+        "vibratory: F(t) = {:.1f} N + {:.1f} N sin(2π {:.4g} Hz t), head {:.3g} kg (inertia × "
+        "{:.4g}){}",
+        f.static_N, f.amplitude_N, f.frequency_Hz, vibratory.headMass_kg, scene.inertialMassScale,
+        vibratory.headWeight ? " + weight" : "");
+    m->volume = totalParticleVolume(scene.particles);
+    m->totalCycles = std::max(1, static_cast<int>(std::ceil(vibratory.time_s / period - 1e-9)));
+    m->zMin = m->zMax = scene.walls[head].pose.position.z();
+    m->nextSnapshot = vibratory.snapshotInterval_s;
+  };
+  stage.open = [](const Scene&) { return StepVerdict{true, false, true, 0.0, ""}; };
+  stage.afterStep = [=](const Scene& scene) {
+    const double reaction = (**forced).reaction_N(scene);
+    m->reactionSum += reaction;
+    m->reactionMax = std::max(m->reactionMax, reaction);
+    if (reaction <= 0.0) ++m->free;
+    ++m->samples;
+    m->work += wallPower(scene) * scene.dt;
+    const double z = scene.walls[head].pose.position.z();
+    m->zMin = std::min(m->zMin, z);
+    m->zMax = std::max(m->zMax, z);
+  };
+  stage.clock = [=, &vibratory](const Scene& scene) {
+    const double elapsed = scene.time - m->t0;
+    const int now = static_cast<int>(std::floor(elapsed / period + 1e-9));
+    const bool low = vibratory.stopHeight_mm > 0.0 &&
+                     units::toMm(scene.walls[head].pose.position.z()) <= vibratory.stopHeight_mm;
+    const bool timeUp = now >= m->totalCycles;
+    StepVerdict v;
+    if ((now > m->done && now % vibratory.recordCycles == 0) || low || timeUp) {
+      v.record = true;
+      v.cycle = low ? elapsed / period : static_cast<double>(now);
+      if (vibratory.snapshotInterval_s > 0.0 && elapsed >= m->nextSnapshot) {
+        v.snapshot = true;
+        m->nextSnapshot += vibratory.snapshotInterval_s;
+      }
+      v.stop = low ? "height" : timeUp ? "time" : "";
+    }
+    m->done = std::max(m->done, now);
+    return v;
+  };
+  stage.height_m = [head](const Scene& scene) { return scene.walls[head].pose.position.z(); };
+  stage.row = [=](Simulation& sim, double cycle) {
+    const Scene& scene = sim.scene();
     const double h = scene.walls[head].pose.position.z();
-    s.height_mm = units::toMm(h);
-    s.air_voids_pct = airVoidsPct(volume, frame.area_m2, h, frame.ratios);
-    const double n = static_cast<double>(std::max<std::uint64_t>(1, samples));
-    s.pressure_kPa = samples > 0 ? units::toKPa(reactionSum / n / frame.area_m2)
-                                 : units::toKPa(servo.pressure_Pa(scene));
-    s.maxPressure_kPa = units::toKPa(reactionMax / frame.area_m2);
-    s.amplitude_mm = 0.5 * units::toMm(zMax - zMin);
-    s.liftOff = static_cast<double>(free) / n;
+    const double voids = airVoidsPct(m->volume, frame.area_m2, h, frame.ratios);
+    const double n = static_cast<double>(std::max<std::uint64_t>(1, m->samples));
     const double ke = sim.kineticEnergy();
-    output.record({scene.time,
-                   static_cast<double>(scene.step),
-                   cycle,
-                   s.height_mm,
-                   s.air_voids_pct,
-                   100.0 - s.air_voids_pct,
-                   s.pressure_kPa,
-                   ke,
-                   {s.maxPressure_kPa, s.amplitude_mm, s.liftOff, work > 0.0 ? ke / work : 0.0}});
+    return CurveRow{
+        scene.time,
+        static_cast<double>(scene.step),
+        cycle,
+        units::toMm(h),
+        voids,
+        100.0 - voids,
+        m->samples > 0 ? units::toKPa(m->reactionSum / n / frame.area_m2)
+                       : units::toKPa(servo.pressure_Pa(scene)),
+        ke,
+        {units::toKPa(m->reactionMax / frame.area_m2), 0.5 * units::toMm(m->zMax - m->zMin),
+         static_cast<double>(m->free) / n, m->work > 0.0 ? ke / m->work : 0.0}};
+  };
+  stage.recorded = [=, &output](Simulation& sim, const CurveRow& row) {
     output.log().print(
         "cycle {:.4g} (t = {:.4g} s): height {:.3f} mm, air voids {:.3f} %, mean {:.1f} kPa, "
         "peak {:.1f} kPa, amplitude {:.3f} mm, lift-off {:.2f}",
-        cycle, scene.time - t0, s.height_mm, s.air_voids_pct, s.pressure_kPa, s.maxPressure_kPa,
-        s.amplitude_mm, s.liftOff);
-    output.showProgress(scene, "vibrate", cycle / totalCycles, cycle, s.height_mm, s.air_voids_pct,
-                        startStep, wallStart);
-    result.curve.push_back(s);
-    reactionSum = reactionMax = work = 0.0;
-    zMin = zMax = h;
-    samples = free = 0;
+        row.cycle, sim.scene().time - m->t0, row.height_mm, row.air_voids_pct, row.pressure_kPa,
+        row.extra[0], row.extra[1], row.extra[2]);
+    m->reactionSum = m->reactionMax = m->work = 0.0;
+    m->zMin = m->zMax = sim.scene().walls[head].pose.position.z();
+    m->samples = m->free = 0;
+    return std::string();
   };
+  stage.progress = [=](const Scene&, double cycle) { return cycle / m->totalCycles; };
+  return stage;
+}
 
-  record(0.0);
-  output.snapshot(scene, 0.0, result.curve.back().height_mm);
-  int done = 0;
-  while (true) {
-    sim.step();
-    const double reaction = driver.reaction_N(scene);
-    reactionSum += reaction;
-    reactionMax = std::max(reactionMax, reaction);
-    if (reaction <= 0.0) ++free;
-    ++samples;
-    work += wallPower(scene) * scene.dt;
-    const double z = scene.walls[head].pose.position.z();
-    zMin = std::min(zMin, z);
-    zMax = std::max(zMax, z);
-    const double elapsed = scene.time - t0;
-    const int now = static_cast<int>(std::floor(elapsed / period + 1e-9));
-    const bool low = vibratory.stopHeight_mm > 0.0 && units::toMm(z) <= vibratory.stopHeight_mm;
-    const bool timeUp = now >= totalCycles;
-    if ((now > done && now % vibratory.recordCycles == 0) || low || timeUp) {
-      done = now;
-      record(low ? elapsed / period : static_cast<double>(now));
-      if (vibratory.snapshotInterval_s > 0.0 && elapsed >= nextSnapshot) {
-        output.snapshot(scene, result.curve.back().cycle, result.curve.back().height_mm);
-        nextSnapshot += vibratory.snapshotInterval_s;
-      }
-      if (low) {
-        result.stopReason = "height";
-        break;
-      }
-      if (timeUp) {
-        result.stopReason = "time";
-        break;
-      }
-    }
-    done = std::max(done, now);
-  }
-  return result;
+}  // namespace
+
+std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory,
+                                   const VibratoryFrame& frame, RunOutput& output,
+                                   VibratoryTally& tally, std::size_t head) {
+  auto forced = std::make_shared<std::optional<control::ForcedPlate>>();
+  std::vector<Stage> stages;
+  stages.push_back(seatHead(vibratory, output, tally, head, forced));
+  stages.push_back(vibrate(vibratory, frame, output, head, forced));
+  return stages;
 }
 
 }  // namespace hmadem::protocol

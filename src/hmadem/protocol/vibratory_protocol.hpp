@@ -11,31 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/protocol/compaction_measures.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/stage.hpp"
 #include "hmadem/protocol/vibratory_definition.hpp"
 
 namespace hmadem::protocol {
 
-// One record: what curve.csv holds and summary.json reports.
-struct VibrationState {
-  double cycle = 0.0;  // vibration cycles since the vibrators started
-  double time_s = 0.0;
-  double height_mm = 0.0;
-  double air_voids_pct = 0.0;    // eq. 4-1 from the head's height
-  double pressure_kPa = 0.0;     // mean contact pressure on the head over the interval
-  double maxPressure_kPa = 0.0;  // peak contact pressure over the interval
-  double amplitude_mm = 0.0;     // half the head's peak-to-peak travel over the interval
-  double liftOff = 0.0;          // fraction of the interval's steps the head touched nothing
-};
-
-struct VibratoryResult {
-  std::vector<VibrationState> curve;  // cycle 0 (after the preload) first
-  bool preloaded = false;
-  double preload_time_s = 0.0;
-  std::string stopReason;
+// What the vibration tallies for summary.json besides its rows.
+struct VibratoryTally {
+  PreloadResult preload;
 };
 
 struct VibratoryFrame {
@@ -45,8 +31,12 @@ struct VibratoryFrame {
 
 std::vector<std::string> vibratoryCurveColumns();
 
-VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vibratory,
-                                 const VibratoryFrame& frame, RunOutput& output);
+// The stages after the settle: the head placed just above the packing and seated by servo at the
+// static pressure ("preload"), then the force function ("vibrate"), one row per record_cycles
+// vibration cycles, until the time or the stop height.
+std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory,
+                                   const VibratoryFrame& frame, RunOutput& output,
+                                   VibratoryTally& tally, std::size_t head);
 
 // `hmadem run` for protocol "vibratory" (settle, then compactVibratory), writes summary.json.
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options);

@@ -1,0 +1,102 @@
+#include "hmadem/protocol/compaction_run.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "hmadem/protocol/run_report.hpp"
+
+namespace hmadem::protocol {
+namespace {
+
+// The two output folders of a compaction run (OUT and OUT/settle); writes its first log lines
+// (the run, the contact's film).
+struct CompactionOutputs {
+  CompactionOutputs(const RunOptions& options, const CompactionProtocol& protocol,
+                    const SceneDefinition& definition)
+      : output(options.outputDir, options.force, protocol.curveColumns),
+        settle((std::filesystem::path(options.outputDir) / "settle").string(), options.force, {},
+               output.sharedWarnings()) {
+    output.log().print("hmadem run {} (protocol {}, seed {}, {})", options.scenarioFile,
+                       protocol.name, definition.seed, threadCount(omp_get_max_threads()));
+    output.log().print("{}", filmLogLine(definition.film));
+  }
+  // Both folders check densities against the run's eq. 4-1 ratios; the mix reader's notes go to
+  // the console and log.txt.
+  void useMix(const SceneDefinition& definition) {
+    protocol::useMix(output, definition);
+    settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
+                           overlapKey(definition));
+  }
+  // The plan in both logs and on the console; the settle stage, which runs first, measures the
+  // rate for the first estimate, the compaction (whose contacts are more) for a second one.
+  void announcePlan(const RunPlan& plan) {
+    output.log().line(describePlan(plan));
+    settle.announcePlan(plan);
+    RunPlan rest = plan;
+    rest.stages.erase(rest.stages.begin());
+    output.expectSteps(rest);
+  }
+  RunOutput output;
+  RunOutput settle;
+};
+
+}  // namespace
+
+SpecimenFrame specimenFrame(const SceneDefinition& definition) {
+  SpecimenFrame frame;
+  frame.area_m2 = definition.mold.crossSection_m2();
+  frame.bottomWall = 0;
+  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  return frame;
+}
+
+nlohmann::json startJson(const StagesOutcome& outcome) {
+  if (outcome.rows.empty()) return nullptr;
+  return {{"height_mm", outcome.rows.front().height_mm},
+          {"air_voids_pct", outcome.rows.front().air_voids_pct}};
+}
+
+int runCompaction(SceneDefinition definition, const SettleDefinition& settleDefinition,
+                  const RunOptions& options, const CompactionProtocol& protocol) {
+  definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
+  CompactionOutputs outputs(options, protocol, definition);
+  RunOutput& output = outputs.output;
+  output.log().print("{}", protocol.description);
+  Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  outputs.useMix(definition);
+  // The compaction's step: the particles and laws do not change while they settle.
+  const StepScaling compaction{protocol.massScale, 1.0,
+                               timeStepAt(sim.scene(), definition.engine, protocol.massScale)};
+  outputs.announcePlan(runPlan(sim, settleDefinition, protocol.plan(compaction.dt)));
+
+  const auto start = std::chrono::steady_clock::now();
+  SettleResult settled;
+  std::vector<Stage> stages{
+      settleStage(settleDefinition, specimenFrame(definition), outputs.settle, settled)};
+  for (Stage& stage : protocol.stages(sim, output)) stages.push_back(std::move(stage));
+  Stage& first = stages[1];
+  first.scaling = [compaction](const StepScaling&) { return compaction; };
+  first.begin = [&, begin = std::move(first.begin)](Simulation& s) {
+    output.log().print(
+        "{}: settled in {:.3g} s; compaction with mass scale {:.4g}, dt = {:.4g} s{}",
+        protocol.name, settled.time_s, compaction.inertialMassScale, compaction.dt,
+        protocol.stepNote ? protocol.stepNote(compaction.dt) : "");
+    if (begin) begin(s);
+  };
+  const StagesOutcome outcome = runStages(sim, stages, output);
+
+  const CurveRow& last = outcome.end;
+  const CompactionEnd end{protocol.name,      last.cycle,        last.height_mm,
+                          last.air_voids_pct, last.pressure_kPa, outcome.stopReason};
+  nlohmann::json json = compactionSummary(sim, definition, end, settled, start, outcome.status);
+  protocol.summarize(json, outcome);
+  output.log().print("done: {} steps in {:.3g} s, {:.6g} {}, height {:.2f} mm, air voids {:.2f} %",
+                     json["steps"].get<std::int64_t>(), json["wall_seconds"].get<double>(),
+                     last.cycle, protocol.cycleWord, last.height_mm, last.air_voids_pct);
+  return finishRun(output, json, options, outcome.code);
+}
+
+}  // namespace hmadem::protocol

@@ -1,0 +1,114 @@
+#include "hmadem/protocol/stage.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "hmadem/core/error.hpp"
+#include "hmadem/core/units.hpp"
+#include "hmadem/protocol/run_report.hpp"
+
+namespace hmadem::protocol {
+namespace {
+
+// The scene's inertia, weight and Δt, set only here; the guard puts back the scaling it found
+// (on an exception too) for a stage that restores it.
+class ScalingGuard {
+ public:
+  ScalingGuard(Scene& scene, StepScaling& current, const Vec3& trueGravity, bool restores)
+      : scene_(scene),
+        current_(current),
+        trueGravity_(trueGravity),
+        before_(current),
+        restores_(restores) {}
+  void apply(const StepScaling& s) {
+    scene_.inertialMassScale = s.inertialMassScale;
+    scene_.gravity = trueGravity_ * s.weightScale;
+    scene_.dt = s.dt;
+    current_ = s;
+  }
+  ~ScalingGuard() {
+    if (restores_) apply(before_);
+  }
+  ScalingGuard(const ScalingGuard&) = delete;
+  ScalingGuard& operator=(const ScalingGuard&) = delete;
+
+ private:
+  Scene& scene_;
+  StepScaling& current_;
+  Vec3 trueGravity_;
+  StepScaling before_;
+  bool restores_;
+};
+
+// One stage from its scaling to its end; returns its stop reason.
+std::string runStage(Simulation& sim, Stage& stage, StepScaling& current, const Vec3& gravity,
+                     std::vector<CurveRow>& rows) {
+  Scene& scene = sim.scene();
+  ScalingGuard guard(scene, current, gravity, stage.restoresScaling);
+  if (stage.scaling) guard.apply(stage.scaling(current));
+  if (stage.begin) stage.begin(sim);
+  RunOutput& output = *stage.output;
+  const std::uint64_t startStep = scene.step;
+  const auto wallStart = std::chrono::steady_clock::now();
+  // Acts on what the clock said; returns the reason the stage ends, or "".
+  auto act = [&](const StepVerdict& v) -> std::string {
+    std::string stop;
+    if (v.record) {
+      sim.checkFinite();
+      const CurveRow row = stage.row(sim, v.cycle);
+      output.record(row);
+      if (stage.recorded) stop = stage.recorded(sim, row);
+      rows.push_back(row);
+      if (v.snapshot) output.snapshot(scene, v.cycle, row.height_mm);
+      output.showProgress(scene, stage.name.c_str(), stage.progress(scene, v.cycle), v.cycle,
+                          row.height_mm, row.air_voids_pct, startStep, wallStart);
+    } else {
+      if (v.check) sim.checkFinite();
+      if (v.snapshot) output.snapshot(scene, v.cycle, units::toMm(stage.height_m(scene)));
+    }
+    return stop.empty() ? v.stop : stop;
+  };
+  std::string reason = stage.open ? act(stage.open(scene)) : "";
+  while (reason.empty()) {
+    if (stage.beforeStep) stage.beforeStep(scene);
+    sim.step();
+    if (stage.afterStep) stage.afterStep(scene);
+    reason = act(stage.clock(scene));
+    // Here the state is whole between two steps (rows written, measures restarted): where a
+    // checkpoint of the run goes (issue 17).
+  }
+  if (stage.end) stage.end(sim, reason);
+  return reason;
+}
+
+}  // namespace
+
+StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, RunOutput& runOutput) {
+  StagesOutcome outcome;
+  Scene& scene = sim.scene();
+  StepScaling current{scene.inertialMassScale, 1.0, scene.dt};
+  const Vec3 gravity = scene.gravity;
+  std::vector<CurveRow> rows;
+  std::size_t k = 0;
+  try {
+    for (; k < stages.size(); ++k) {
+      rows.clear();
+      const std::string reason = runStage(sim, stages[k], current, gravity, rows);
+      if (k + 1 == stages.size()) outcome.stopReason = reason;
+    }
+  } catch (const InstabilityError& e) {
+    outcome.code = reportInstability(e, runOutput, outcome.status);
+  }
+  // The rows of the last stage are the run's; a run that failed before it has none.
+  if (k + 1 >= stages.size() && !stages.empty()) outcome.rows = std::move(rows);
+  if (!outcome.rows.empty()) outcome.end = outcome.rows.back();
+  if (!stages.empty() && stages.back().wholeCycles) {
+    outcome.end.cycle = std::floor(outcome.end.cycle + 1e-9);
+  }
+  runOutput.snapshot(scene, outcome.end.cycle, outcome.end.height_mm);
+  runOutput.writeSpecimen(scene);
+  runOutput.progress().finish();
+  return outcome;
+}
+
+}  // namespace hmadem::protocol
