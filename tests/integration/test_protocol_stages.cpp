@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 
@@ -82,7 +83,10 @@ TEST(Stages, TheClockWritesOneRowPerCycleAndTheStopRuleEndsTheStage) {
     EXPECT_NEAR(curve.column("ball_z_m")[r], 0.05 - 0.5 * 9.81 * t * t, 1e-6);
   }
   EXPECT_TRUE(std::filesystem::exists(dir + "/specimen.csv"));
-  EXPECT_EQ(io::CsvTable::read(dir + "/snapshots/index.csv").rows(), 1u);  // the end's
+  std::ifstream index(dir + "/snapshots/index.csv");
+  int lines = 0;
+  for (std::string line; std::getline(index, line);) ++lines;
+  EXPECT_EQ(lines, 2);  // the header and the end's snapshot
 }
 
 TEST(Stages, AStageRunsAtItsScalingAndRestoresTheOneBeforeWhenItSaysSo) {

@@ -6,6 +6,10 @@
 #include <limits>
 #include <memory>
 
+#include "hmadem/core/units.hpp"
+#include "hmadem/geometry/wall_factory.hpp"
+#include "hmadem/protocol/specimen_state.hpp"
+
 namespace hmadem::protocol {
 
 double wallPower(const Scene& scene) {
@@ -76,6 +80,29 @@ Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& sett
     }
     if (result.time_s >= settings.maxTime_s) v.stop = "time";
     return v;
+  };
+  return stage;
+}
+
+Stage seatPlaten(const control::ServoPlate& servo, const PreloadSettings& settings,
+                 const PlatenSeat& seat, Simulation::WallDriver driver, RunOutput& output,
+                 PreloadResult& result) {
+  Stage stage = preloadStage(servo, settings, output, result);
+  auto top = std::make_shared<double>(0.0);
+  stage.begin = [=, begin = std::move(stage.begin)](Simulation& sim) {
+    Scene& scene = sim.scene();
+    const double gap = std::max(seat.gap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
+    *top = packingTop(scene.particles, 0.0) + gap;
+    scene.walls.push_back(makePlane(Vec3(0.0, 0.0, *top), -Vec3::UnitZ(), seat.wallName));
+    sim.addWallDriver(driver);
+    begin(sim);
+  };
+  stage.end = [=, &output, &result](Simulation& sim, const std::string&) {
+    if (!result.reached) output.warn("preload_not_reached", seat.timeKey, seat.failure);
+    output.log().print("{} placed at {:.2f} mm, {} {} after {:.3g} s ({:.1f} kPa)", seat.placed,
+                       units::toMm(*top), seat.preloadName,
+                       result.reached ? "reached" : "NOT reached", result.time_s,
+                       units::toKPa(servo.pressure_Pa(sim.scene())));
   };
   return stage;
 }

@@ -3,6 +3,8 @@
 // walls put into the particles (for the kinetic-to-work quasi-static check) and the servo preload
 // that seats a platen on the settled packing before the compaction proper starts.
 
+#include <string>
+
 #include "hmadem/control/servo_plate.hpp"
 #include "hmadem/core/simulation.hpp"
 #include "hmadem/protocol/stage.hpp"
@@ -38,5 +40,21 @@ struct PreloadResult {
 // window is within the tolerance of the target ("reached") or the time is up ("time").
 Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& settings,
                    RunOutput& output, PreloadResult& result);
+
+// A platen (the SGC's top platen, the vibratory head) laid facing down more than a skin above the
+// packing, so the neighbour list sees it before it touches anything (Simulation::
+// updateNeighbours), driven by `driver` and seated by `servo` (preloadStage). Its end warns when
+// the preload failed and logs where the platen went.
+struct PlatenSeat {
+  double gap_mm = 0.0;      // platen_gap_mm of the protocol
+  std::string wallName;     // "top platen", "compaction head"
+  std::string placed;       // the log line's subject: "sgc: platen", "vibratory: head"
+  std::string preloadName;  // "preload", "static pressure"
+  std::string timeKey;      // the key the failure warning names
+  std::string failure;      // its message
+};
+Stage seatPlaten(const control::ServoPlate& servo, const PreloadSettings& settings,
+                 const PlatenSeat& seat, Simulation::WallDriver driver, RunOutput& output,
+                 PreloadResult& result);
 
 }  // namespace hmadem::protocol

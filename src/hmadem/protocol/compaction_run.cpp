@@ -45,14 +45,6 @@ struct CompactionOutputs {
 
 }  // namespace
 
-SpecimenFrame specimenFrame(const SceneDefinition& definition) {
-  SpecimenFrame frame;
-  frame.area_m2 = definition.mold.crossSection_m2();
-  frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
-  return frame;
-}
-
 nlohmann::json startJson(const StagesOutcome& outcome) {
   if (outcome.rows.empty()) return nullptr;
   return {{"height_mm", outcome.rows.front().height_mm},

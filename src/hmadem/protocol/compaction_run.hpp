@@ -33,9 +33,6 @@ struct CompactionProtocol {
   std::function<void(nlohmann::json& summary, const StagesOutcome& outcome)> summarize;
 };
 
-// The eq. 4-1 frame of the specimen in the scenario's mold: cross-section, bottom wall, ratios.
-SpecimenFrame specimenFrame(const SceneDefinition& definition);
-
 // summary.json's `start` of a compaction: height and air voids of its first row (null without).
 nlohmann::json startJson(const StagesOutcome& outcome);
 

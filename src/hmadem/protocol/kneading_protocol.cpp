@@ -1,5 +1,7 @@
 #include "hmadem/protocol/kneading_protocol.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
+#include "hmadem/protocol/compaction_run.hpp"
 
 namespace hmadem::protocol {
 
@@ -33,9 +36,9 @@ double stripTop(const Particles& particles, double x0, double x1) {
 // Lays the row on the packing: plate i spans x from −L_row/2 + i·w, each face just above the
 // particles under it; side faces only between plates (the box's end walls bound the row).
 std::vector<control::KneadingPlate> layPlates(Scene& scene, const KneadingDefinition& k,
-                                              const KneadingFrame& frame, double gap) {
+                                              double boxWidth_m, double gap) {
   const double w = k.plateWidth_mm * units::mm, h = k.plateHeight_mm * units::mm;
-  const double halfY = 0.5 * frame.width_m;
+  const double halfY = 0.5 * boxWidth_m;
   const double x0 = -0.5 * w * k.plates;
   std::vector<control::KneadingPlate> plates(static_cast<std::size_t>(k.plates));
   for (int i = 0; i < k.plates; ++i) {
@@ -67,7 +70,7 @@ using Row = std::shared_ptr<std::optional<control::KneadingRow>>;
 // The plates laid on the packing and seated: until the wheel starts after seat_time_s every
 // plate is pushed by the seating load (at least its weight), so each comes down onto the
 // particles under it.
-Stage seat(const KneadingDefinition& kneading, const KneadingFrame& frame, RunOutput& output,
+Stage seat(const KneadingDefinition& kneading, double boxWidth_m, RunOutput& output,
            const Row& row) {
   auto start = std::make_shared<double>(0.0);
   Stage stage;
@@ -95,7 +98,7 @@ Stage seat(const KneadingDefinition& kneading, const KneadingFrame& frame, RunOu
     parameters.wheel.cyclePeriod_s = kneading.cyclePeriod_s;
     parameters.wheel.startTime_s = scene.time + kneading.seatTime_s;
     *start = parameters.wheel.startTime_s;
-    row->emplace(layPlates(scene, kneading, frame, gap), parameters);
+    row->emplace(layPlates(scene, kneading, boxWidth_m, gap), parameters);
     sim.addWallDriver(**row);
   };
   auto seated = [=](const Scene& scene) {
@@ -122,7 +125,7 @@ struct PassMeasures {
   int done = 0, plate = 0;
 };
 
-Stage knead(const KneadingDefinition& kneading, const KneadingFrame& frame, RunOutput& output,
+Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, RunOutput& output,
             const Row& row) {
   auto m = std::make_shared<PassMeasures>();
   Stage stage;
@@ -193,13 +196,65 @@ Stage knead(const KneadingDefinition& kneading, const KneadingFrame& frame, RunO
 
 }  // namespace
 
-std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const KneadingFrame& frame,
-                                  RunOutput& output) {
+std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const SpecimenFrame& frame,
+                                  double boxWidth_m, RunOutput& output) {
   auto row = std::make_shared<std::optional<control::KneadingRow>>();
   std::vector<Stage> stages;
-  stages.push_back(seat(kneading, frame, output, row));
+  stages.push_back(seat(kneading, boxWidth_m, output, row));
   stages.push_back(knead(kneading, frame, output, row));
   return stages;
+}
+
+// `hmadem run` for protocol "kneading": the compaction runner with these stages in a box mold,
+// and summary.json's kneading keys: the wheel settings and the plates' spread at the end.
+int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
+  const SceneDefinition definition = readSceneDefinition(reader);
+  const SettleDefinition settle = readSettle(reader);
+  const KneadingDefinition kneading = readKneading(reader, definition);
+  reader.finish();  // every key checked before any work starts
+  const SpecimenFrame frame = specimenFrame(definition);
+  const double passTime = 0.5 * kneading.cyclePeriod_s;
+
+  CompactionProtocol protocol;
+  protocol.name = "kneading";
+  protocol.curveColumns = kneadingCurveColumns();
+  protocol.massScale = kneading.massScale;
+  protocol.cycleWord = "passes";
+  protocol.description = fmt::format(
+      "kneading: box {:.0f} x {:.0f} mm, {} plates, wheel {:.1f} N = {:.1f} kPa, speed setting "
+      "{} ({:.3g} s per cycle), {} passes, mass scale {:.4g}",
+      definition.mold.length_mm, definition.mold.width_mm, kneading.plates, kneading.wheelLoad_N,
+      kneading.platePressure_kPa, kneading.speedSetting, kneading.cyclePeriod_s, kneading.passes,
+      kneading.massScale);
+  protocol.plan = [&](double dt) {
+    return StagePlan{
+        "kneading", std::ceil(kneading.passes * passTime / dt), kneading.stopHeight_mm > 0.0,
+        fmt::format("kneading.passes {} x {:g} s / dt {:.3g} s", kneading.passes, passTime, dt)};
+  };
+  protocol.stepNote = [&](double dt) {
+    return fmt::format(" ({:.0f} steps per pass)", passTime / dt);
+  };
+  protocol.stages = [&](Simulation&, RunOutput& output) {
+    return kneadingStages(kneading, frame, definition.mold.width_mm * units::mm, output);
+  };
+  protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {
+    const bool rows = !outcome.end.extra.empty();
+    json["final"]["height_min_mm"] = rows ? outcome.end.extra[0] : 0.0;
+    json["final"]["height_max_mm"] = rows ? outcome.end.extra[1] : 0.0;
+    json["start"] = startJson(outcome);
+    json["kneading"] = {{"speed_setting", kneading.speedSetting},
+                        {"cycle_period_s", kneading.cyclePeriod_s},
+                        {"plates", kneading.plates},
+                        {"plate_width_mm", kneading.plateWidth_mm},
+                        {"wheel_load_N", kneading.wheelLoad_N},
+                        {"plate_pressure_kPa", kneading.platePressure_kPa},
+                        {"plate_mass_kg", kneading.plateMass_kg},
+                        {"plate_weight", kneading.plateWeight},
+                        {"seat_pressure_kPa", kneading.seatPressure_kPa},
+                        {"passes", kneading.passes},
+                        {"plate_sides", kneading.plateSides}};
+  };
+  return runCompaction(definition, settle, options, protocol);
 }
 
 }  // namespace hmadem::protocol

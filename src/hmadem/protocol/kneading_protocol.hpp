@@ -12,27 +12,20 @@
 
 #include "hmadem/protocol/kneading_definition.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
-#include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
-
-struct KneadingFrame {
-  VoidsRatios ratios;
-  double area_m2 = 0.0;  // the box's inner length × width
-  double length_m = 0.0;
-  double width_m = 0.0;
-};
 
 std::vector<std::string> kneadingCurveColumns();
 
 // The stages after the settle: the plates laid on the packing and seated under a small load
 // ("seat"), then the wheel rolled back and forth over them ("knead"), one row per pass, until
 // the passes or the stop height.
-std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const KneadingFrame& frame,
-                                  RunOutput& output);
+std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const SpecimenFrame& frame,
+                                  double boxWidth_m, RunOutput& output);
 
-// `hmadem run` for protocol "kneading" (settle, then compactKneading), writes summary.json.
+// `hmadem run` for protocol "kneading" (settle, then kneadingStages), writes summary.json.
 int runKneading(io::ScenarioReader& reader, const RunOptions& options);
 
 }  // namespace hmadem::protocol

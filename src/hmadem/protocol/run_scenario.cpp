@@ -30,10 +30,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
   useMix(output, definition);
   output.announcePlan(runPlan(sim, settleDefinition, {}));
-  SpecimenFrame frame;
-  frame.area_m2 = definition.mold.crossSection_m2();
-  frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  const SpecimenFrame frame = specimenFrame(definition);
 
   const auto start = std::chrono::steady_clock::now();
   io::RunSummary summary;

@@ -27,6 +27,14 @@ SettleDefinition readSettle(io::ScenarioReader& reader) {
   return d;
 }
 
+SpecimenFrame specimenFrame(const SceneDefinition& definition) {
+  SpecimenFrame frame;
+  frame.area_m2 = definition.mold.crossSection_m2();
+  frame.bottomWall = 0;
+  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  return frame;
+}
+
 namespace {
 
 double referenceEnergy(const Scene& scene) {

@@ -13,6 +13,7 @@
 // gravity, mass scale and time step when it ends.
 
 #include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 #include "hmadem/protocol/stage.hpp"
 
@@ -42,6 +43,9 @@ struct SpecimenFrame {
   VoidsRatios ratios;
   std::size_t bottomWall = 0;  // the wall whose vertical load is reported as pressure
 };
+
+// The eq. 4-1 frame of the specimen in the scenario's mold: cross-section, bottom wall 0, ratios.
+SpecimenFrame specimenFrame(const SceneDefinition& definition);
 
 // The settle stage: a row every record interval (cycle 0), snapshots at the start and every
 // snapshot interval between rows; it ends at rest or at the time limit, filling `result`.

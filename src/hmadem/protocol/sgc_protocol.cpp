@@ -67,13 +67,8 @@ std::string quasiStaticAdvice(const SgcDefinition& sgc) {
       sgc.targetInertialNumber);
 }
 
-}  // namespace
-
-namespace {
-
-// The platen placed and loaded: the mold lengthened for the real kinematics' tilt, the top platen
-// more than a skin above the packing (so the neighbour list sees it before it touches anything,
-// see Simulation::updateNeighbours), the servo driving it.
+// The top platen placed and loaded by the servo, the mold first lengthened below the bottom
+// platen for the real kinematics' tilt.
 Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
                     SgcTally& tally) {
   const control::ServoPlate servo(kTopPlaten, sgc.servo);
@@ -82,12 +77,20 @@ Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& 
   preload.window_s = 0.02 * sgc.gyration.period_s();
   preload.tolerance = sgc.preloadTolerance;
   preload.maxTime_s = sgc.preloadMaxTime_s;
-  Stage stage = preloadStage(servo, preload, output, tally.preload);
-  auto top = std::make_shared<double>(0.0);
-  stage.begin = [=, &sgc, begin = std::move(stage.begin)](Simulation& sim) {
+  const PlatenSeat seat{
+      sgc.platenGap_mm,
+      "top platen",
+      "sgc: platen",
+      "preload",
+      "sgc.preload_max_time_s",
+      fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
+                  sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s)};
+  Stage stage = seatPlaten(servo, preload, seat, servo, output, tally.preload);
+  const bool tilts =
+      sgc.gyration.angle_deg > 0.0 && sgc.gyration.kinematics == GyrationKinematics::Real;
+  stage.begin = [=, begin = std::move(stage.begin)](Simulation& sim) {
     Scene& scene = sim.scene();
-    const control::GyratoryMotionParameters& gyration = sgc.gyration;
-    if (gyration.angle_deg > 0.0 && gyration.kinematics == GyrationKinematics::Real) {
+    if (tilts) {
       // The tilted mold's lower rim rises by R·tan θ on one side: let the mold reach below the
       // bottom platen so no gap opens there (the real mold also stands on the base plate).
       const double lift_m =
@@ -96,22 +99,7 @@ Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& 
       scene.walls[kMold] =
           makeCylinderMold(frame.radius_m, height + lift_m, Vec3(0.0, 0.0, -lift_m), "mold");
     }
-    const double gap = std::max(sgc.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
-    *top = packingTop(scene.particles, 0.0) + gap;
-    scene.walls.push_back(makePlane(Vec3(0.0, 0.0, *top), -Vec3::UnitZ(), "top platen"));
-    sim.addWallDriver(servo);
     begin(sim);
-  };
-  stage.end = [=, &sgc, &output, &tally](Simulation& sim, const std::string&) {
-    if (!tally.preload.reached) {
-      output.warn(
-          "preload_not_reached", "sgc.preload_max_time_s",
-          fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
-                      sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s));
-    }
-    output.log().print("sgc: platen placed at {:.2f} mm, preload {} after {:.3g} s ({:.1f} kPa)",
-                       units::toMm(*top), tally.preload.reached ? "reached" : "NOT reached",
-                       tally.preload.time_s, units::toKPa(servo.pressure_Pa(sim.scene())));
   };
   return stage;
 }

@@ -1,5 +1,6 @@
 #include "hmadem/protocol/vibratory_protocol.hpp"
 
+#include <fmt/core.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
+#include "hmadem/protocol/compaction_run.hpp"
 
 namespace hmadem::protocol {
 
@@ -23,46 +25,33 @@ namespace {
 // The head a servo seats, then a force function drives: one wall driver, two phases.
 using HeadDriver = std::shared_ptr<std::optional<control::ForcedPlate>>;
 
-// The head placed more than a skin above the packing (so the neighbour list sees it before it
-// touches anything, see Simulation::updateNeighbours) and seated by the servo.
-Stage seatHead(const VibratoryDefinition& vibratory, RunOutput& output, VibratoryTally& tally,
+// The head placed and brought to the static pressure by the servo, which lets go of it when the
+// force function takes over.
+Stage seatHead(const VibratoryDefinition& vibratory, RunOutput& output, PreloadResult& preload,
                std::size_t head, const HeadDriver& forced) {
   const control::ServoPlate servo(head, vibratory.servo);
-  PreloadSettings preload;
-  preload.target_Pa = vibratory.staticPressure_kPa * units::kPa;
-  preload.window_s = 0.5 / vibratory.frequency_Hz();
-  preload.tolerance = vibratory.preloadTolerance;
-  preload.maxTime_s = vibratory.preloadMaxTime_s;
-  Stage stage = preloadStage(servo, preload, output, tally.preload);
-  auto top = std::make_shared<double>(0.0);
-  stage.begin = [=, &vibratory, begin = std::move(stage.begin)](Simulation& sim) {
-    Scene& scene = sim.scene();
-    const double gap =
-        std::max(vibratory.platenGap_mm * units::mm, 2.5 * sim.neighborGrid().skin());
-    *top = packingTop(scene.particles, 0.0) + gap;
-    scene.walls.push_back(makePlane(Vec3(0.0, 0.0, *top), -Vec3::UnitZ(), "compaction head"));
-    sim.addWallDriver([servo, forced](Scene& s) {
-      if (forced->has_value()) {
-        (**forced)(s);
-      } else {
-        servo(s);
-      }
-    });
-    begin(sim);
-  };
-  stage.end = [=, &vibratory, &output, &tally](Simulation& sim, const std::string&) {
-    if (!tally.preload.reached) {
-      output.warn("preload_not_reached", "vibratory.preload_max_time_s",
-                  fmt::format("the seating servo did not reach {:g} kPa within ±{:g} % in {:g} s",
-                              vibratory.staticPressure_kPa, 100.0 * vibratory.preloadTolerance,
-                              vibratory.preloadMaxTime_s));
+  PreloadSettings settings;
+  settings.target_Pa = vibratory.staticPressure_kPa * units::kPa;
+  settings.window_s = 0.5 / vibratory.frequency_Hz();
+  settings.tolerance = vibratory.preloadTolerance;
+  settings.maxTime_s = vibratory.preloadMaxTime_s;
+  const PlatenSeat seat{
+      vibratory.platenGap_mm,
+      "compaction head",
+      "vibratory: head",
+      "static pressure",
+      "vibratory.preload_max_time_s",
+      fmt::format("the seating servo did not reach {:g} kPa within ±{:g} % in {:g} s",
+                  vibratory.staticPressure_kPa, 100.0 * vibratory.preloadTolerance,
+                  vibratory.preloadMaxTime_s)};
+  auto driver = [servo, forced](Scene& s) {
+    if (forced->has_value()) {
+      (**forced)(s);
+    } else {
+      servo(s);
     }
-    output.log().print(
-        "vibratory: head placed at {:.2f} mm, static pressure {} after {:.3g} s ({:.1f} kPa)",
-        units::toMm(*top), tally.preload.reached ? "reached" : "NOT reached", tally.preload.time_s,
-        units::toKPa(servo.pressure_Pa(sim.scene())));
   };
-  return stage;
+  return seatPlaten(servo, settings, seat, driver, output, preload);
 }
 
 // What a row is measured from since the last row.
@@ -73,7 +62,7 @@ struct VibrationMeasures {
   int done = 0, totalCycles = 1;
 };
 
-Stage vibrate(const VibratoryDefinition& vibratory, const VibratoryFrame& frame, RunOutput& output,
+Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, RunOutput& output,
               std::size_t head, const HeadDriver& forced) {
   const double period = 1.0 / vibratory.frequency_Hz();
   const control::ServoPlate servo(head, vibratory.servo);
@@ -170,14 +159,69 @@ Stage vibrate(const VibratoryDefinition& vibratory, const VibratoryFrame& frame,
 
 }  // namespace
 
-std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory,
-                                   const VibratoryFrame& frame, RunOutput& output,
-                                   VibratoryTally& tally, std::size_t head) {
+std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
+                                   RunOutput& output, PreloadResult& preload, std::size_t head) {
   auto forced = std::make_shared<std::optional<control::ForcedPlate>>();
   std::vector<Stage> stages;
-  stages.push_back(seatHead(vibratory, output, tally, head, forced));
+  stages.push_back(seatHead(vibratory, output, preload, head, forced));
   stages.push_back(vibrate(vibratory, frame, output, head, forced));
   return stages;
+}
+
+// `hmadem run` for protocol "vibratory": the compaction runner with these stages, and
+// summary.json's vibratory keys: the force function used and the air voids at the start.
+int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
+  const SceneDefinition definition = readSceneDefinition(reader);
+  const SettleDefinition settle = readSettle(reader);
+  const VibratoryDefinition vibratory = readVibratory(reader, definition);
+  reader.finish();  // every key checked before any work starts
+  const double area = definition.mold.crossSection_m2();
+  const SpecimenFrame frame = specimenFrame(definition);
+  PreloadResult preload;
+
+  CompactionProtocol protocol;
+  protocol.name = "vibratory";
+  protocol.curveColumns = vibratoryCurveColumns();
+  protocol.massScale = vibratory.massScale;
+  protocol.cycleWord = "cycles";
+  protocol.description = fmt::format(
+      "vibratory: static {:.2f} kPa ({:.1f} N), vibration {:.1f} N ({}), {:.4g} vpm, head {:.3g} "
+      "kg, mass scale {:.4g}",
+      vibratory.staticPressure_kPa, vibratory.staticPressure_kPa * units::kPa * area,
+      vibratory.amplitude_N(),
+      vibratory.vibrationForce_N > 0.0
+          ? std::string("given")
+          : fmt::format("setting {} x {} vibrators", vibratory.eccentricSetting,
+                        vibratory.vibrators),
+      vibratory.speed_vpm, vibratory.headMass_kg, vibratory.massScale);
+  protocol.plan = [&](double dt) {
+    return StagePlan{"vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
+                     fmt::format("vibratory.time_s {:g} s / dt {:.3g} s", vibratory.time_s, dt)};
+  };
+  protocol.stepNote = [&](double dt) {
+    return fmt::format(" ({:.0f} steps per vibration cycle)",
+                       1.0 / (vibratory.frequency_Hz() * dt));
+  };
+  protocol.stages = [&](Simulation& sim, RunOutput& output) {
+    return vibratoryStages(vibratory, frame, output, preload, sim.scene().walls.size());
+  };
+  protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {
+    json["final"]["time_s"] = outcome.end.cycle / vibratory.frequency_Hz();
+    json["start"] = startJson(outcome);
+    json["vibratory"] = {{"static_pressure_kPa", vibratory.staticPressure_kPa},
+                         {"static_force_N", vibratory.staticPressure_kPa * units::kPa * area},
+                         {"eccentric_setting", vibratory.eccentricSetting},
+                         {"vibrators", vibratory.vibrators},
+                         {"vibration_force_N", vibratory.amplitude_N()},
+                         {"speed_vpm", vibratory.speed_vpm},
+                         {"frequency_Hz", vibratory.frequency_Hz()},
+                         {"head_mass_kg", vibratory.headMass_kg},
+                         {"head_weight", vibratory.headWeight},
+                         {"time_s", vibratory.time_s},
+                         {"preloaded", preload.reached},
+                         {"preload_time_s", preload.time_s}};
+  };
+  return runCompaction(definition, settle, options, protocol);
 }
 
 }  // namespace hmadem::protocol

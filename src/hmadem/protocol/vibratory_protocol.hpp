@@ -13,32 +13,21 @@
 
 #include "hmadem/protocol/compaction_measures.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
-#include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/stage.hpp"
 #include "hmadem/protocol/vibratory_definition.hpp"
 
 namespace hmadem::protocol {
-
-// What the vibration tallies for summary.json besides its rows.
-struct VibratoryTally {
-  PreloadResult preload;
-};
-
-struct VibratoryFrame {
-  VoidsRatios ratios;
-  double area_m2 = 0.0;
-};
 
 std::vector<std::string> vibratoryCurveColumns();
 
 // The stages after the settle: the head placed just above the packing and seated by servo at the
 // static pressure ("preload"), then the force function ("vibrate"), one row per record_cycles
 // vibration cycles, until the time or the stop height.
-std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory,
-                                   const VibratoryFrame& frame, RunOutput& output,
-                                   VibratoryTally& tally, std::size_t head);
+std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
+                                   RunOutput& output, PreloadResult& preload, std::size_t head);
 
-// `hmadem run` for protocol "vibratory" (settle, then compactVibratory), writes summary.json.
+// `hmadem run` for protocol "vibratory" (settle, then vibratoryStages), writes summary.json.
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options);
 
 }  // namespace hmadem::protocol
