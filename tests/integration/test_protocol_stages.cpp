@@ -37,7 +37,7 @@ std::string folder(const std::string& name) {
 
 // A row every `every` steps (cycle = rows so far), stopping at cycle `cycles`; the extra column
 // is the ball's height (m).
-Stage countingStage(RunOutput& output, int every, int cycles) {
+Stage countingStage(io::RunOutput& output, int every, int cycles) {
   auto steps = std::make_shared<int>(0);
   Stage stage;
   stage.name = "count";
@@ -54,7 +54,7 @@ Stage countingStage(RunOutput& output, int every, int cycles) {
   stage.row = [](Simulation& sim, double cycle) {
     const Scene& s = sim.scene();
     const double z = s.particles.position[0].z();
-    return CurveRow{s.time, static_cast<double>(s.step), cycle, 1e3 * z, 0.0, 100.0,
+    return io::CurveRow{s.time, static_cast<double>(s.step), cycle, 1e3 * z, 0.0, 100.0,
                     0.0,    sim.kineticEnergy(),         {z}};
   };
   stage.height_m = [](const Scene& s) { return s.particles.position[0].z(); };
@@ -65,7 +65,7 @@ Stage countingStage(RunOutput& output, int every, int cycles) {
 TEST(Stages, TheClockWritesOneRowPerCycleAndTheStopRuleEndsTheStage) {
   Simulation sim = droppedBall();
   const std::string dir = folder("clock");
-  RunOutput output(dir, false, {"ball_z_m"});
+  io::RunOutput output(dir, false, {"ball_z_m"});
   std::vector<Stage> stages{countingStage(output, 10, 5)};
   const StagesOutcome outcome = runStages(sim, stages, output);
   EXPECT_EQ(outcome.code, 0);
@@ -92,7 +92,7 @@ TEST(Stages, TheClockWritesOneRowPerCycleAndTheStopRuleEndsTheStage) {
 TEST(Stages, AStageRunsAtItsScalingAndRestoresTheOneBeforeWhenItSaysSo) {
   Simulation sim = droppedBall();
   const std::string dir = folder("scaling");
-  RunOutput output(dir, false, {"ball_z_m"});
+  io::RunOutput output(dir, false, {"ball_z_m"});
   Stage heavy = countingStage(output, 10, 2);
   heavy.scaling = [](const StepScaling& before) { return heavierParticles(before, 4.0); };
   heavy.restoresScaling = true;
@@ -114,7 +114,7 @@ TEST(Stages, AStageRunsAtItsScalingAndRestoresTheOneBeforeWhenItSaysSo) {
   EXPECT_EQ(sim.scene().inertialMassScale, 1.0);
 
   const std::string dir2 = folder("scaling-kept");
-  RunOutput output2(dir2, false, {"ball_z_m"});
+  io::RunOutput output2(dir2, false, {"ball_z_m"});
   scaled.output = &output2;
   std::vector<Stage> kept{scaled};
   runStages(sim, kept, output2);
@@ -126,7 +126,7 @@ TEST(Stages, AStageRunsAtItsScalingAndRestoresTheOneBeforeWhenItSaysSo) {
 TEST(Stages, AnUnstableRunStopsWithCodeOneAndKeepsTheRowsWritten) {
   Simulation sim = droppedBall();
   const std::string dir = folder("unstable");
-  RunOutput output(dir, false, {"ball_z_m"});
+  io::RunOutput output(dir, false, {"ball_z_m"});
   Stage first = countingStage(output, 10, 3);
   Stage blowUp = countingStage(output, 10, 100);
   blowUp.afterStep = [](const Scene& scene) {

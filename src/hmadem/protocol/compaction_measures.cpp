@@ -53,7 +53,7 @@ struct PreloadWindow {
 }  // namespace
 
 Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& settings,
-                   RunOutput& output, PreloadResult& result) {
+                   io::RunOutput& output, PreloadResult& result) {
   auto w = std::make_shared<PreloadWindow>();
   Stage stage;
   stage.name = "preload";
@@ -85,7 +85,7 @@ Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& sett
 }
 
 Stage seatPlaten(const control::ServoPlate& servo, const PreloadSettings& settings,
-                 const PlatenSeat& seat, Simulation::WallDriver driver, RunOutput& output,
+                 const PlatenSeat& seat, Simulation::WallDriver driver, io::RunOutput& output,
                  PreloadResult& result) {
   Stage stage = preloadStage(servo, settings, output, result);
   auto top = std::make_shared<double>(0.0);

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "hmadem/control/servo_plate.hpp"
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/protocol/stage.hpp"
 
 namespace hmadem::protocol {
@@ -39,7 +39,7 @@ struct PreloadResult {
 // The preload stage: steps (the drivers already include `servo`) until the mean pressure over a
 // window is within the tolerance of the target ("reached") or the time is up ("time").
 Stage preloadStage(const control::ServoPlate& servo, const PreloadSettings& settings,
-                   RunOutput& output, PreloadResult& result);
+                   io::RunOutput& output, PreloadResult& result);
 
 // A platen (the SGC's top platen, the vibratory head) laid facing down more than a skin above the
 // packing, so the neighbour list sees it before it touches anything (Simulation::
@@ -54,7 +54,7 @@ struct PlatenSeat {
   std::string failure;      // its message
 };
 Stage seatPlaten(const control::ServoPlate& servo, const PreloadSettings& settings,
-                 const PlatenSeat& seat, Simulation::WallDriver driver, RunOutput& output,
+                 const PlatenSeat& seat, Simulation::WallDriver driver, io::RunOutput& output,
                  PreloadResult& result);
 
 }  // namespace hmadem::protocol

@@ -32,15 +32,15 @@ struct CompactionOutputs {
   }
   // The plan in both logs and on the console; the settle stage, which runs first, measures the
   // rate for the first estimate, the compaction (whose contacts are more) for a second one.
-  void announcePlan(const RunPlan& plan) {
-    output.log().line(describePlan(plan));
+  void announcePlan(const io::RunPlan& plan) {
+    output.log().line(io::describePlan(plan));
     settle.announcePlan(plan);
-    RunPlan rest = plan;
+    io::RunPlan rest = plan;
     rest.stages.erase(rest.stages.begin());
     output.expectSteps(rest);
   }
-  RunOutput output;
-  RunOutput settle;
+  io::RunOutput output;
+  io::RunOutput settle;
 };
 
 }  // namespace
@@ -55,7 +55,7 @@ int runCompaction(SceneDefinition definition, const SettleDefinition& settleDefi
                   const RunOptions& options, const CompactionProtocol& protocol) {
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
   CompactionOutputs outputs(options, protocol, definition);
-  RunOutput& output = outputs.output;
+  io::RunOutput& output = outputs.output;
   output.log().print("{}", protocol.description);
   Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
   outputs.useMix(definition);
@@ -80,7 +80,7 @@ int runCompaction(SceneDefinition definition, const SettleDefinition& settleDefi
   };
   const StagesOutcome outcome = runStages(sim, stages, output);
 
-  const CurveRow& last = outcome.end;
+  const io::CurveRow& last = outcome.end;
   const CompactionEnd end{protocol.name,      last.cycle,        last.height_mm,
                           last.air_voids_pct, last.pressure_kPa, outcome.stopReason};
   nlohmann::json json = compactionSummary(sim, definition, end, settled, start, outcome.status);

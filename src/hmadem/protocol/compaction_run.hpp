@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/protocol/run_estimate.hpp"
+#include "hmadem/io/run_estimate.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
@@ -24,11 +24,11 @@ struct CompactionProtocol {
   std::string description;                // its first line in log.txt
   std::string cycleWord;                  // "gyrations", "cycles", "passes" (the last log line)
   // The compaction's steps at time step dt, for the plan told before the run.
-  std::function<StagePlan(double dt)> plan;
+  std::function<io::StagePlan(double dt)> plan;
   // What the log line "settled in ...; compaction with ..., dt = ..." adds at time step dt.
   std::function<std::string(double dt)> stepNote;
   // Its stages after the settle (preload or seating, then the compaction), into `output`.
-  std::function<std::vector<Stage>(Simulation&, RunOutput& output)> stages;
+  std::function<std::vector<Stage>(Simulation&, io::RunOutput& output)> stages;
   // Its own keys of summary.json, from the outcome of the run.
   std::function<void(nlohmann::json& summary, const StagesOutcome& outcome)> summarize;
 };

@@ -70,7 +70,7 @@ using Row = std::shared_ptr<std::optional<control::KneadingRow>>;
 // The plates laid on the packing and seated: until the wheel starts after seat_time_s every
 // plate is pushed by the seating load (at least its weight), so each comes down onto the
 // particles under it.
-Stage seat(const KneadingDefinition& kneading, double boxWidth_m, RunOutput& output,
+Stage seat(const KneadingDefinition& kneading, double boxWidth_m, io::RunOutput& output,
            const Row& row) {
   auto start = std::make_shared<double>(0.0);
   Stage stage;
@@ -125,7 +125,7 @@ struct PassMeasures {
   int done = 0, plate = 0;
 };
 
-Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, RunOutput& output,
+Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::RunOutput& output,
             const Row& row) {
   auto m = std::make_shared<PassMeasures>();
   Stage stage;
@@ -169,7 +169,7 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, RunO
     const std::array<double, 3> h = heights(scene);
     const double voids = airVoidsPct(m->volume, frame.area_m2, h[0], frame.ratios);
     const double load = m->samples > 0 ? m->loadSum / static_cast<double>(m->samples) : 0.0;
-    return CurveRow{scene.time,
+    return io::CurveRow{scene.time,
                     static_cast<double>(scene.step),
                     cycle,
                     units::toMm(h[0]),
@@ -180,7 +180,7 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, RunO
                     {units::toMm(h[1]), units::toMm(h[2]), load,
                      static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time))}};
   };
-  stage.recorded = [=, &output](Simulation&, const CurveRow& r) {
+  stage.recorded = [=, &output](Simulation&, const io::CurveRow& r) {
     output.log().print(
         "pass {}: height {:.3f} mm (plates {:.3f} to {:.3f}), air voids {:.3f} %, wheel {:.1f} N "
         "({:.1f} kPa)",
@@ -197,7 +197,7 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, RunO
 }  // namespace
 
 std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const SpecimenFrame& frame,
-                                  double boxWidth_m, RunOutput& output) {
+                                  double boxWidth_m, io::RunOutput& output) {
   auto row = std::make_shared<std::optional<control::KneadingRow>>();
   std::vector<Stage> stages;
   stages.push_back(seat(kneading, boxWidth_m, output, row));
@@ -227,14 +227,14 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
       kneading.platePressure_kPa, kneading.speedSetting, kneading.cyclePeriod_s, kneading.passes,
       kneading.massScale);
   protocol.plan = [&](double dt) {
-    return StagePlan{
+    return io::StagePlan{
         "kneading", std::ceil(kneading.passes * passTime / dt), kneading.stopHeight_mm > 0.0,
         fmt::format("kneading.passes {} x {:g} s / dt {:.3g} s", kneading.passes, passTime, dt)};
   };
   protocol.stepNote = [&](double dt) {
     return fmt::format(" ({:.0f} steps per pass)", passTime / dt);
   };
-  protocol.stages = [&](Simulation&, RunOutput& output) {
+  protocol.stages = [&](Simulation&, io::RunOutput& output) {
     return kneadingStages(kneading, frame, definition.mold.width_mm * units::mm, output);
   };
   protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {

@@ -23,7 +23,7 @@ std::vector<std::string> kneadingCurveColumns();
 // ("seat"), then the wheel rolled back and forth over them ("knead"), one row per pass, until
 // the passes or the stop height.
 std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const SpecimenFrame& frame,
-                                  double boxWidth_m, RunOutput& output);
+                                  double boxWidth_m, io::RunOutput& output);
 
 // `hmadem run` for protocol "kneading" (settle, then kneadingStages), writes summary.json.
 int runKneading(io::ScenarioReader& reader, const RunOptions& options);

@@ -84,9 +84,9 @@ std::string overlapKey(const SceneDefinition& definition) {
   return "[contact.film] (the mastic film that stops the creep), or contact.burgers.eta1_MPa_s";
 }
 
-RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction) {
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, io::StagePlan compaction) {
   const Scene& scene = sim.scene();
-  RunPlan plan;
+  io::RunPlan plan;
   plan.particles = static_cast<std::int64_t>(scene.particles.size());
   // The settle stage's heavier particles step √S longer.
   const double dt = heavierParticles({scene.inertialMassScale, 1.0, scene.dt}, settle.massScale).dt;
@@ -97,7 +97,7 @@ RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan
   return plan;
 }
 
-int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
+int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
   const io::RunWarnings& warnings = output.warnings();
   summary["warnings"] = warnings.toJson();
   summary["strict"] = options.strict;
@@ -112,7 +112,7 @@ int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& opti
   return code;
 }
 
-void useMix(RunOutput& output, const SceneDefinition& definition) {
+void useMix(io::RunOutput& output, const SceneDefinition& definition) {
   output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
                          overlapKey(definition));
   for (const std::string& note : definition.mix.notes) {
@@ -121,7 +121,7 @@ void useMix(RunOutput& output, const SceneDefinition& definition) {
   }
 }
 
-int reportInstability(const InstabilityError& error, RunOutput& output,
+int reportInstability(const InstabilityError& error, io::RunOutput& output,
                       nlohmann::json& summaryExtra) {
   output.log().print("error: run unstable: {}", error.what());
   fmt::print(stderr, "hmadem: run unstable: {}\n", error.what());

@@ -58,7 +58,7 @@ struct SettleClock {
 
 }  // namespace
 
-Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, RunOutput& output,
+Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, io::RunOutput& output,
                   SettleResult& result) {
   auto clock = std::make_shared<SettleClock>();
   Stage stage;
@@ -110,7 +110,7 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
     const double height = packingTop(scene.particles, frame.bottom_m);
     const double voids = airVoidsPct(clock->volume, frame.area_m2, height, frame.ratios);
     const double pressure = -scene.walls[frame.bottomWall].force.z() / frame.area_m2;
-    return CurveRow{scene.time,
+    return io::CurveRow{scene.time,
                     static_cast<double>(scene.step),
                     0.0,
                     units::toMm(height),
@@ -120,7 +120,7 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
                     sim.kineticEnergy(),
                     {}};
   };
-  stage.recorded = [=, &result](Simulation& sim, const CurveRow& row) -> std::string {
+  stage.recorded = [=, &result](Simulation& sim, const io::CurveRow& row) -> std::string {
     result.kineticEnergyRatio = row.kinetic_energy_J / clock->eRef;
     result.height_m = packingTop(sim.scene().particles, frame.bottom_m);
     result.time_s = sim.scene().time - clock->startTime;

@@ -69,7 +69,7 @@ std::string quasiStaticAdvice(const SgcDefinition& sgc) {
 
 // The top platen placed and loaded by the servo, the mold first lengthened below the bottom
 // platen for the real kinematics' tilt.
-Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
                     SgcTally& tally) {
   const control::ServoPlate servo(kTopPlaten, sgc.servo);
   PreloadSettings preload;
@@ -111,7 +111,7 @@ struct GyrationMeasures {
   int done = 0;
 };
 
-Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output, SgcTally& tally) {
+Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output, SgcTally& tally) {
   const control::GyratoryMotionParameters& gyration = sgc.gyration;
   const bool gyrate = gyration.angle_deg > 0.0;
   const double period = gyration.period_s();
@@ -177,7 +177,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
     const double theta = gyrate ? control::tiltAngle(gyration, elapsed) : 0.0;
     const double shearRate = 2.0 * kPi * gyration.frequency_Hz() * std::tan(theta) + strainRate;
     const double ke = sim.kineticEnergy();
-    return CurveRow{scene.time,
+    return io::CurveRow{scene.time,
                     static_cast<double>(scene.step),
                     cycle,
                     units::toMm(h),
@@ -190,7 +190,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
                                     scene.inertialMassScale),
                      m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg}};
   };
-  stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const CurveRow& row) {
+  stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const io::CurveRow& row) {
     const double cycle = row.cycle, particleVoids = row.extra[0];
     const double inertial = row.extra[1], kineticToWork = row.extra[2];
     if (cycle > 0.0) {
@@ -228,7 +228,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
 
 }  // namespace
 
-std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
                              SgcTally& tally) {
   std::vector<Stage> stages;
   stages.push_back(preloadPlaten(sgc, frame, output, tally));

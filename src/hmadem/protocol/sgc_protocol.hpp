@@ -40,7 +40,7 @@ std::vector<std::string> sgcCurveColumns();
 // The stages after the settle: the top platen placed just above the packing and loaded by servo
 // ("preload"), then the gyrations ("gyrate"), one row per gyration, until N gyrations or the stop
 // height. Its rows' extra columns are sgcCurveColumns().
-std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, RunOutput& output,
+std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
                              SgcTally& tally);
 
 // `hmadem run` for protocol "sgc" (settle, then compactSgc), writes summary.json.

@@ -14,8 +14,8 @@ namespace hmadem::protocol {
 namespace {
 
 // The row of gyration n, or null when the run stopped before it.
-nlohmann::json atGyration(const std::vector<CurveRow>& rows, int n) {
-  for (const CurveRow& row : rows) {
+nlohmann::json atGyration(const std::vector<io::CurveRow>& rows, int n) {
+  for (const io::CurveRow& row : rows) {
     if (static_cast<int>(std::floor(row.cycle + 1e-9)) != n) continue;
     return {{"cycle", n},
             {"height_mm", row.height_mm},
@@ -66,11 +66,11 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
       sgc.gyration.angle_deg, sgc.gyration.speed_rpm, kinematicsName(sgc));
   protocol.plan = [&](double dt) {
     const double period = sgc.gyration.period_s();
-    return StagePlan{
+    return io::StagePlan{
         "sgc", std::ceil(sgc.gyrations * period / dt), sgc.stopHeight_mm > 0.0,
         fmt::format("sgc.gyrations {} x {:g} s / dt {:.3g} s", sgc.gyrations, period, dt)};
   };
-  protocol.stages = [&](Simulation&, RunOutput& output) {
+  protocol.stages = [&](Simulation&, io::RunOutput& output) {
     return sgcStages(sgc, frame, output, tally);
   };
   protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {

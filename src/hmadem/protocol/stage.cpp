@@ -42,12 +42,12 @@ class ScalingGuard {
 
 // One stage from its scaling to its end; returns its stop reason.
 std::string runStage(Simulation& sim, Stage& stage, StepScaling& current, const Vec3& gravity,
-                     std::vector<CurveRow>& rows) {
+                     std::vector<io::CurveRow>& rows) {
   Scene& scene = sim.scene();
   ScalingGuard guard(scene, current, gravity, stage.restoresScaling);
   if (stage.scaling) guard.apply(stage.scaling(current));
   if (stage.begin) stage.begin(sim);
-  RunOutput& output = *stage.output;
+  io::RunOutput& output = *stage.output;
   const std::uint64_t startStep = scene.step;
   const auto wallStart = std::chrono::steady_clock::now();
   // Acts on what the clock said; returns the reason the stage ends, or "".
@@ -55,7 +55,7 @@ std::string runStage(Simulation& sim, Stage& stage, StepScaling& current, const 
     std::string stop;
     if (v.record) {
       sim.checkFinite();
-      const CurveRow row = stage.row(sim, v.cycle);
+      const io::CurveRow row = stage.row(sim, v.cycle);
       output.record(row);
       if (stage.recorded) stop = stage.recorded(sim, row);
       rows.push_back(row);
@@ -83,12 +83,12 @@ std::string runStage(Simulation& sim, Stage& stage, StepScaling& current, const 
 
 }  // namespace
 
-StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, RunOutput& runOutput) {
+StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, io::RunOutput& runOutput) {
   StagesOutcome outcome;
   Scene& scene = sim.scene();
   StepScaling current{scene.inertialMassScale, 1.0, scene.dt};
   const Vec3 gravity = scene.gravity;
-  std::vector<CurveRow> rows;
+  std::vector<io::CurveRow> rows;
   std::size_t k = 0;
   try {
     for (; k < stages.size(); ++k) {

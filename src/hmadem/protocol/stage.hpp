@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "hmadem/core/simulation.hpp"
+#include "hmadem/engine/simulation.hpp"
 #include "hmadem/motion/density_scaling.hpp"
-#include "hmadem/protocol/run_output.hpp"
+#include "hmadem/io/run_output.hpp"
 
 namespace hmadem::protocol {
 
@@ -28,7 +28,7 @@ struct StepVerdict {
 
 struct Stage {
   std::string name;             // the progress line's word: "settle", "gyrate", ...
-  RunOutput* output = nullptr;  // where its rows, snapshots and progress go
+  io::RunOutput* output = nullptr;  // where its rows, snapshots and progress go
   // The inertia, weight and Δt it runs at, from those of the stage before (none: the same).
   std::function<StepScaling(const StepScaling& before)> scaling;
   bool restoresScaling = false;  // the scaling before it comes back when it ends
@@ -43,10 +43,10 @@ struct Stage {
   std::function<StepVerdict(const Scene&)> clock;
   // The row at `cycle`: the contract columns and the stage's extra columns, in the order of its
   // output's curve columns.
-  std::function<CurveRow(Simulation&, double cycle)> row;
+  std::function<io::CurveRow(Simulation&, double cycle)> row;
   // After its row is written: warnings, the log line, measures restarted. Returns a stop reason
   // when the row itself ends the stage (the settle at rest), else "".
-  std::function<std::string(Simulation&, const CurveRow&)> recorded;
+  std::function<std::string(Simulation&, const io::CurveRow&)> recorded;
   // The height (m) a snapshot between rows is labelled with; the share done for progress.
   std::function<double(const Scene&)> height_m;
   std::function<double(const Scene&, double cycle)> progress;
@@ -60,12 +60,12 @@ struct StagesOutcome {
   int code = 0;                                      // 1: the run went unstable (files kept)
   nlohmann::json status = nlohmann::json::object();  // {"status": "unstable", "error": ...}
   std::string stopReason;                            // the last stage's ("" when it did not end)
-  std::vector<CurveRow> rows;                        // the last stage's rows
-  CurveRow end;  // its last row (zeros when none), the cycle whole where the stage says so
+  std::vector<io::CurveRow> rows;                        // the last stage's rows
+  io::CurveRow end;  // its last row (zeros when none), the cycle whole where the stage says so
 };
 
 // Runs the stages in order. At the end, unstable or not, a snapshot labelled with the last
 // stage's last row, specimen.csv and the end of the progress line go to `runOutput`.
-StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, RunOutput& runOutput);
+StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, io::RunOutput& runOutput);
 
 }  // namespace hmadem::protocol

@@ -27,7 +27,7 @@ using HeadDriver = std::shared_ptr<std::optional<control::ForcedPlate>>;
 
 // The head placed and brought to the static pressure by the servo, which lets go of it when the
 // force function takes over.
-Stage seatHead(const VibratoryDefinition& vibratory, RunOutput& output, PreloadResult& preload,
+Stage seatHead(const VibratoryDefinition& vibratory, io::RunOutput& output, PreloadResult& preload,
                std::size_t head, const HeadDriver& forced) {
   const control::ServoPlate servo(head, vibratory.servo);
   PreloadSettings settings;
@@ -62,7 +62,7 @@ struct VibrationMeasures {
   int done = 0, totalCycles = 1;
 };
 
-Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, RunOutput& output,
+Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, io::RunOutput& output,
               std::size_t head, const HeadDriver& forced) {
   const double period = 1.0 / vibratory.frequency_Hz();
   const control::ServoPlate servo(head, vibratory.servo);
@@ -129,7 +129,7 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, 
     const double voids = airVoidsPct(m->volume, frame.area_m2, h, frame.ratios);
     const double n = static_cast<double>(std::max<std::uint64_t>(1, m->samples));
     const double ke = sim.kineticEnergy();
-    return CurveRow{
+    return io::CurveRow{
         scene.time,
         static_cast<double>(scene.step),
         cycle,
@@ -142,7 +142,7 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, 
         {units::toKPa(m->reactionMax / frame.area_m2), 0.5 * units::toMm(m->zMax - m->zMin),
          static_cast<double>(m->free) / n, m->work > 0.0 ? ke / m->work : 0.0}};
   };
-  stage.recorded = [=, &output](Simulation& sim, const CurveRow& row) {
+  stage.recorded = [=, &output](Simulation& sim, const io::CurveRow& row) {
     output.log().print(
         "cycle {:.4g} (t = {:.4g} s): height {:.3f} mm, air voids {:.3f} %, mean {:.1f} kPa, "
         "peak {:.1f} kPa, amplitude {:.3f} mm, lift-off {:.2f}",
@@ -160,7 +160,7 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, 
 }  // namespace
 
 std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
-                                   RunOutput& output, PreloadResult& preload, std::size_t head) {
+                                   io::RunOutput& output, PreloadResult& preload, std::size_t head) {
   auto forced = std::make_shared<std::optional<control::ForcedPlate>>();
   std::vector<Stage> stages;
   stages.push_back(seatHead(vibratory, output, preload, head, forced));
@@ -195,14 +195,14 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
                         vibratory.vibrators),
       vibratory.speed_vpm, vibratory.headMass_kg, vibratory.massScale);
   protocol.plan = [&](double dt) {
-    return StagePlan{"vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
+    return io::StagePlan{"vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
                      fmt::format("vibratory.time_s {:g} s / dt {:.3g} s", vibratory.time_s, dt)};
   };
   protocol.stepNote = [&](double dt) {
     return fmt::format(" ({:.0f} steps per vibration cycle)",
                        1.0 / (vibratory.frequency_Hz() * dt));
   };
-  protocol.stages = [&](Simulation& sim, RunOutput& output) {
+  protocol.stages = [&](Simulation& sim, io::RunOutput& output) {
     return vibratoryStages(vibratory, frame, output, preload, sim.scene().walls.size());
   };
   protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {

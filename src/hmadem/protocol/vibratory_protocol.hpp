@@ -25,7 +25,7 @@ std::vector<std::string> vibratoryCurveColumns();
 // static pressure ("preload"), then the force function ("vibrate"), one row per record_cycles
 // vibration cycles, until the time or the stop height.
 std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
-                                   RunOutput& output, PreloadResult& preload, std::size_t head);
+                                   io::RunOutput& output, PreloadResult& preload, std::size_t head);
 
 // `hmadem run` for protocol "vibratory" (settle, then vibratoryStages), writes summary.json.
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options);
