@@ -55,7 +55,7 @@ Stage countingStage(io::RunOutput& output, int every, int cycles) {
     const Scene& s = sim.scene();
     const double z = s.particles.position[0].z();
     return io::CurveRow{s.time, static_cast<double>(s.step), cycle, 1e3 * z, 0.0, 100.0,
-                    0.0,    sim.kineticEnergy(),         {z}};
+                        0.0,    sim.kineticEnergy(),         {z}};
   };
   stage.height_m = [](const Scene& s) { return s.particles.position[0].z(); };
   stage.progress = [=](const Scene&, double cycle) { return cycle / cycles; };

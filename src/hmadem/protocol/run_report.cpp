@@ -84,7 +84,8 @@ std::string overlapKey(const SceneDefinition& definition) {
   return "[contact.film] (the mastic film that stops the creep), or contact.burgers.eta1_MPa_s";
 }
 
-io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, io::StagePlan compaction) {
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle,
+                    io::StagePlan compaction) {
   const Scene& scene = sim.scene();
   io::RunPlan plan;
   plan.particles = static_cast<std::int64_t>(scene.particles.size());

@@ -55,7 +55,8 @@ std::string overlapKey(const SceneDefinition& definition);
 
 // The plan of a run told before it starts: the settle stage (at most settle.max_time_s at the
 // settle time step of `sim`), then `compaction` (none when its steps are 0).
-io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, io::StagePlan compaction);
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle,
+                    io::StagePlan compaction);
 // The end of every run: summary.json gets `warnings` (count and kinds) and is written; the
 // warnings' one-line summary goes to the console and log.txt. Returns `code`, or 1 when
 // --strict and any warning was given (a failed quasi-static check, an impossible density, ...).

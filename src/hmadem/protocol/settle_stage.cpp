@@ -58,8 +58,8 @@ struct SettleClock {
 
 }  // namespace
 
-Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, io::RunOutput& output,
-                  SettleResult& result) {
+Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame,
+                  io::RunOutput& output, SettleResult& result) {
   auto clock = std::make_shared<SettleClock>();
   Stage stage;
   stage.name = "settle";
@@ -111,14 +111,14 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
     const double voids = airVoidsPct(clock->volume, frame.area_m2, height, frame.ratios);
     const double pressure = -scene.walls[frame.bottomWall].force.z() / frame.area_m2;
     return io::CurveRow{scene.time,
-                    static_cast<double>(scene.step),
-                    0.0,
-                    units::toMm(height),
-                    voids,
-                    100.0 - voids,
-                    units::toKPa(pressure),
-                    sim.kineticEnergy(),
-                    {}};
+                        static_cast<double>(scene.step),
+                        0.0,
+                        units::toMm(height),
+                        voids,
+                        100.0 - voids,
+                        units::toKPa(pressure),
+                        sim.kineticEnergy(),
+                        {}};
   };
   stage.recorded = [=, &result](Simulation& sim, const io::CurveRow& row) -> std::string {
     result.kineticEnergyRatio = row.kinetic_energy_J / clock->eRef;

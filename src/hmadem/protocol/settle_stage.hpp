@@ -49,7 +49,7 @@ SpecimenFrame specimenFrame(const SceneDefinition& definition);
 
 // The settle stage: a row every record interval (cycle 0), snapshots at the start and every
 // snapshot interval between rows; it ends at rest or at the time limit, filling `result`.
-Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame, io::RunOutput& output,
-                  SettleResult& result);
+Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame,
+                  io::RunOutput& output, SettleResult& result);
 
 }  // namespace hmadem::protocol

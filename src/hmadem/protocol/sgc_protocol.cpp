@@ -111,7 +111,8 @@ struct GyrationMeasures {
   int done = 0;
 };
 
-Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output, SgcTally& tally) {
+Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
+             SgcTally& tally) {
   const control::GyratoryMotionParameters& gyration = sgc.gyration;
   const bool gyrate = gyration.angle_deg > 0.0;
   const double period = gyration.period_s();
@@ -178,17 +179,17 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     const double shearRate = 2.0 * kPi * gyration.frequency_Hz() * std::tan(theta) + strainRate;
     const double ke = sim.kineticEnergy();
     return io::CurveRow{scene.time,
-                    static_cast<double>(scene.step),
-                    cycle,
-                    units::toMm(h),
-                    voids,
-                    100.0 - voids,
-                    units::toKPa(pressure),
-                    ke,
-                    {particleVoidsPct(scene, frame, h, gyration.kinematics),
-                     inertialNumber(shearRate, frame.meanDiameter_m, frame.density_kg_m3, pressure,
-                                    scene.inertialMassScale),
-                     m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg}};
+                        static_cast<double>(scene.step),
+                        cycle,
+                        units::toMm(h),
+                        voids,
+                        100.0 - voids,
+                        units::toKPa(pressure),
+                        ke,
+                        {particleVoidsPct(scene, frame, h, gyration.kinematics),
+                         inertialNumber(shearRate, frame.meanDiameter_m, frame.density_kg_m3,
+                                        pressure, scene.inertialMassScale),
+                         m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg}};
   };
   stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const io::CurveRow& row) {
     const double cycle = row.cycle, particleVoids = row.extra[0];

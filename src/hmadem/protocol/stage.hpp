@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "hmadem/engine/simulation.hpp"
-#include "hmadem/motion/density_scaling.hpp"
 #include "hmadem/io/run_output.hpp"
+#include "hmadem/motion/density_scaling.hpp"
 
 namespace hmadem::protocol {
 
@@ -27,7 +27,7 @@ struct StepVerdict {
 };
 
 struct Stage {
-  std::string name;             // the progress line's word: "settle", "gyrate", ...
+  std::string name;                 // the progress line's word: "settle", "gyrate", ...
   io::RunOutput* output = nullptr;  // where its rows, snapshots and progress go
   // The inertia, weight and Δt it runs at, from those of the stage before (none: the same).
   std::function<StepScaling(const StepScaling& before)> scaling;
@@ -60,7 +60,7 @@ struct StagesOutcome {
   int code = 0;                                      // 1: the run went unstable (files kept)
   nlohmann::json status = nlohmann::json::object();  // {"status": "unstable", "error": ...}
   std::string stopReason;                            // the last stage's ("" when it did not end)
-  std::vector<io::CurveRow> rows;                        // the last stage's rows
+  std::vector<io::CurveRow> rows;                    // the last stage's rows
   io::CurveRow end;  // its last row (zeros when none), the cycle whole where the stage says so
 };
 

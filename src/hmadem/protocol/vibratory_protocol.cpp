@@ -62,8 +62,8 @@ struct VibrationMeasures {
   int done = 0, totalCycles = 1;
 };
 
-Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, io::RunOutput& output,
-              std::size_t head, const HeadDriver& forced) {
+Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
+              io::RunOutput& output, std::size_t head, const HeadDriver& forced) {
   const double period = 1.0 / vibratory.frequency_Hz();
   const control::ServoPlate servo(head, vibratory.servo);
   auto m = std::make_shared<VibrationMeasures>();
@@ -160,7 +160,8 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame, 
 }  // namespace
 
 std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
-                                   io::RunOutput& output, PreloadResult& preload, std::size_t head) {
+                                   io::RunOutput& output, PreloadResult& preload,
+                                   std::size_t head) {
   auto forced = std::make_shared<std::optional<control::ForcedPlate>>();
   std::vector<Stage> stages;
   stages.push_back(seatHead(vibratory, output, preload, head, forced));
@@ -195,8 +196,9 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
                         vibratory.vibrators),
       vibratory.speed_vpm, vibratory.headMass_kg, vibratory.massScale);
   protocol.plan = [&](double dt) {
-    return io::StagePlan{"vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
-                     fmt::format("vibratory.time_s {:g} s / dt {:.3g} s", vibratory.time_s, dt)};
+    return io::StagePlan{
+        "vibratory", std::ceil(vibratory.time_s / dt), vibratory.stopHeight_mm > 0.0,
+        fmt::format("vibratory.time_s {:g} s / dt {:.3g} s", vibratory.time_s, dt)};
   };
   protocol.stepNote = [&](double dt) {
     return fmt::format(" ({:.0f} steps per vibration cycle)",
