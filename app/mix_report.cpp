@@ -66,8 +66,7 @@ Volumetrics specimenVolumetrics(const MixDesign& d, const SpecimenParticles& p, 
 json superpaveJson(const MixDesign& d, const SpecificGravities& g, double baileyNmps_mm) {
   const double nmas = nominalMaximumSize_mm(d.gradation);
   const VolumeRatios r = volumeRatios(d);
-  const double coarse =
-      (1.0 - kDesignAirVoids_pct / 100.0) / (1.0 + r.fineToCoarse + r.binderToCoarse);
+  const double coarse = coarseFractionAt(kDesignAirVoids_pct / 100.0, r);
   const Volumetrics v = volumetricsFromCoarseFraction(d, coarse);
   const std::optional<double> vmaMin = minimumVma_pct(nmas);
   json out = {{"nmas_mm", nmas},
@@ -114,7 +113,8 @@ std::string airVoidsNote(const MixDesign& d, const SpecimenParticles& p, const S
   for (const SieveBand& band : p.bands) extraMass += band.particleMass_kg - band.mass_kg;
   const double extraVolume = extraMass / (d.gsb * kWaterDensity_kg_m3);
   const VolumeRatios r = volumeRatios(d);
-  const double rounding = -100.0 * extraVolume * (1.0 + r.fineToCoarse + r.binderToCoarse) / volume;
+  const double rounding =
+      -100.0 * extraVolume * (1.0 + r.fine_to_coarse + r.binder_to_coarse) / volume;
   const double difference = v.airVoids_pct - s.airVoids_pct;
   if (std::abs(difference) < 0.005) return "";
   return fmt::format(
@@ -167,8 +167,8 @@ json mixReport(const Mix& mix, const std::string& file) {
                       {"faf_ratio", optionalNumber(b.faFine)}};
   report["superpave"] = superpaveJson(d, g, b.sieves.nmps_mm);
   const VolumeRatios r = volumeRatios(d);
-  report["volume_ratios"] = {{"fine_to_coarse", r.fineToCoarse},
-                             {"binder_to_coarse", r.binderToCoarse}};
+  report["volume_ratios"] = {{"fine_to_coarse", r.fine_to_coarse},
+                             {"binder_to_coarse", r.binder_to_coarse}};
 
   if (mix.specimen) {
     const SpecimenTarget& s = *mix.specimen;
@@ -211,8 +211,8 @@ json mixReport(const Mix& mix, const std::string& file) {
     cutoffs.push_back({{"cutoff_mm", cutoff},
                        {"particles", p.diameters_m.size()},
                        {"coarse_mass_g", 1e3 * p.coarseMass_kg},
-                       {"fine_to_coarse", ratios.fineToCoarse},
-                       {"binder_to_coarse", ratios.binderToCoarse},
+                       {"fine_to_coarse", ratios.fine_to_coarse},
+                       {"binder_to_coarse", ratios.binder_to_coarse},
                        {"coarse_aggregate_pct", v.coarse_pct},
                        {"air_voids_pct", v.airVoids_pct}});
   }

@@ -36,7 +36,7 @@ struct VoidsOptions {
   int snapshot = -1;
   std::string specimen;
   double diameter_mm = 0.0, height_mm = 0.0, bottom_mm = 0.0, width_mm = 0.0, length_mm = 0.0;
-  double fineToCoarse = 0.0, binderToCoarse = 0.0;
+  mix::VolumeRatios ratios;
   int layers = 10, regions = 6;
   std::string outputDir;
   bool force = false;
@@ -52,8 +52,7 @@ VoidsInput fromRunDir(const VoidsOptions& o) {
   VoidsInput in;
   in.specimenCsv = run.specimenCsv;
   in.bounds = run.bounds;
-  in.fineToCoarse = run.fineToCoarse;
-  in.binderToCoarse = run.binderToCoarse;
+  in.ratios = run.ratios;
   in.outputDir =
       o.snapshot >= 0
           ? (fs::path(o.runDir) / ("voids_snapshot_" + std::to_string(o.snapshot))).string()
@@ -103,14 +102,13 @@ ExitCode runVoids(const VoidsOptions& o) {
     if (o.hasBottom) in.bounds.bottom_m = o.bottom_mm * kMm;
     if (o.hasHeight) in.bounds.height_m = o.height_mm * kMm;
   }
-  if (o.hasFine) in.fineToCoarse = o.fineToCoarse;
-  if (o.hasBinder) in.binderToCoarse = o.binderToCoarse;
+  if (o.hasFine) in.ratios.fine_to_coarse = o.ratios.fine_to_coarse;
+  if (o.hasBinder) in.ratios.binder_to_coarse = o.ratios.binder_to_coarse;
   analysis::checkSpecimenBounds(in.bounds, o.runDir.empty() ? "" : o.runDir + "/summary.json");
   analysis::AirVoidParameters parameters;
   parameters.layers = o.layers;
   parameters.regions = o.regions;
-  parameters.fine_to_coarse = in.fineToCoarse;
-  parameters.binder_to_coarse = in.binderToCoarse;
+  parameters.ratios = in.ratios;
   analysis::checkAirVoidParameters(parameters, "");
   const fs::path out(in.outputDir);
   if (fs::exists(out / "voids.json") && !o.force) {
@@ -165,12 +163,12 @@ void addVoidsCommand(CLI::App& root, CommandRunner& runner) {
   auto* width = cmd->add_option("--width-mm", o->width_mm, "box width along y")->check(positive);
   auto* length =
       cmd->add_option("--length-mm", o->length_mm, "box length along x")->check(positive);
-  auto* fine =
-      cmd->add_option("--fine-to-coarse", o->fineToCoarse, "V_FA/V_CA (eq. 4-1; default 0)")
-          ->check(CLI::NonNegativeNumber);
-  auto* binder =
-      cmd->add_option("--binder-to-coarse", o->binderToCoarse, "V_binder/V_CA (eq. 4-1; default 0)")
-          ->check(CLI::NonNegativeNumber);
+  auto* fine = cmd->add_option("--fine-to-coarse", o->ratios.fine_to_coarse,
+                               "V_FA/V_CA (eq. 4-1; default 0)")
+                   ->check(CLI::NonNegativeNumber);
+  auto* binder = cmd->add_option("--binder-to-coarse", o->ratios.binder_to_coarse,
+                                 "V_binder/V_CA (eq. 4-1; default 0)")
+                     ->check(CLI::NonNegativeNumber);
   cmd->add_option("--layers", o->layers, "horizontal layers (default 10)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--regions", o->regions, "concentric regions of equal area (default 6)")

@@ -45,7 +45,7 @@ std::string undefinedNote(const char* which, const char* pieces,
         "fine_to_coarse {:g}, binder_to_coarse {:g}): the particles overlap or the ratios do not "
         "fit (see the run's summary.json `warnings`, or give --fine-to-coarse and "
         "--binder-to-coarse)",
-        in.fineToCoarse, in.binderToCoarse);
+        in.ratios.fine_to_coarse, in.ratios.binder_to_coarse);
   } else {
     note +=
         "; no air voids at all: check --height-mm and the ratios --fine-to-coarse, "
@@ -81,8 +81,8 @@ json voidsReport(const analysis::AirVoidDistribution& d, const VoidsInput& in, i
       {"specimen_csv", in.specimenCsv},
       {"snapshot", snapshot >= 0 ? json(snapshot) : json(nullptr)},
       {"specimen", specimen},
-      {"fine_to_coarse", in.fineToCoarse},
-      {"binder_to_coarse", in.binderToCoarse},
+      {"fine_to_coarse", in.ratios.fine_to_coarse},
+      {"binder_to_coarse", in.ratios.binder_to_coarse},
       {"air_voids_pct", 100.0 * d.air_voids},
       {"coarse_aggregate_pct", 100.0 * d.coarse_fraction},
       {"vertical_pct", percents(d.layers)},

@@ -15,7 +15,7 @@ namespace hmadem::app {
 struct VoidsInput {
   std::string specimenCsv;
   analysis::SpecimenBounds bounds;
-  double fineToCoarse = 0.0, binderToCoarse = 0.0;
+  mix::VolumeRatios ratios;
   std::string outputDir;
 };
 

@@ -93,8 +93,7 @@ void timeSteps(benchmark::State& state, Simulation& sim) {
       2.0 * static_cast<double>(sim.pairContacts().touching()) / n;
   const double area = kPi * 0.075 * 0.075;
   const double top = sim.scene().walls.back().pose.position.z();
-  state.counters["solid_fraction"] =
-      protocol::totalParticleVolume(sim.scene().particles) / (area * top);
+  state.counters["solid_fraction"] = protocol::solidVolume_m3(sim.scene()) / (area * top);
   state.counters["neighbour_builds"] = static_cast<double>(sim.neighborGrid().builds());
 }
 

@@ -214,11 +214,9 @@ TEST(AirVoids, ParticlesCutByTheBoundsCountWithTheirInsidePart) {
 }
 
 TEST(AirVoids, MixRatiosFollowEquation4_1) {
-  // Table 4.1 (Superpave, 208 gyrations): CA 64.23 %, FA 22.57 %, binder 11.96 %, air voids 1.24 %.
-  EXPECT_NEAR(airVoidsFromCoarseFraction(0.6423, 22.57 / 64.23, 11.96 / 64.23), 0.0124, 1e-12);
+  // Eq. 4-1 itself is tested in test_mix_volumetrics; here the analysis applies it per piece.
   AirVoidParameters mix;
-  mix.fine_to_coarse = 0.25;
-  mix.binder_to_coarse = 0.2091;
+  mix.ratios = {0.25, 0.2091};
   const AirVoidDistribution d =
       airVoidDistribution(lattice(30.0, 20.0, false), box(60.0, 60.0, 20.0), mix);
   const double phi = 4.0 / 3.0 * kPi * std::pow(0.95, 3) / 8.0;

@@ -43,8 +43,8 @@ TEST(MixFile, SuperpaveExampleMeetsM323AndTable41Proportions) {
   EXPECT_DOUBLE_EQ(baileySieves(mix.design.gradation).nmps_mm, 19.0);
   // seed-figures.md derived ratios; tolerances as in test_mix_volumetrics (binder quoted to 0.1 %).
   const VolumeRatios r = volumeRatios(mix.design);
-  EXPECT_NEAR(r.fineToCoarse, 0.3514, 5e-5);
-  EXPECT_NEAR(r.binderToCoarse, 0.1862, 0.002);
+  EXPECT_NEAR(r.fine_to_coarse, 0.3514, 5e-5);
+  EXPECT_NEAR(r.binder_to_coarse, 0.1862, 0.002);
   ASSERT_TRUE(mix.specimen.has_value());
   EXPECT_DOUBLE_EQ(*mix.specimen->height_m, 0.115);
 }
@@ -56,8 +56,8 @@ TEST(MixFile, SmaExampleMeetsM325AndTable41Proportions) {
   EXPECT_DOUBLE_EQ(mix.design.binderContent_pct, 6.1);
   EXPECT_DOUBLE_EQ(baileySieves(mix.design.gradation).nmps_mm, 19.0);
   const VolumeRatios r = volumeRatios(mix.design);
-  EXPECT_NEAR(r.fineToCoarse, 0.2500, 5e-5);
-  EXPECT_NEAR(r.binderToCoarse, 0.2091, 0.002);
+  EXPECT_NEAR(r.fine_to_coarse, 0.2500, 5e-5);
+  EXPECT_NEAR(r.binder_to_coarse, 0.2091, 0.002);
   ASSERT_TRUE(mix.specimen.has_value());
   EXPECT_DOUBLE_EQ(*mix.specimen->mass_kg, 4.7);
 }

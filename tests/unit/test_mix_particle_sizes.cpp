@@ -82,7 +82,7 @@ TEST(MixParticleSizes, SpecimenAtTargetAirVoidsRoundTripsThroughEq41) {
     for (double di : p.diameters_m) particles += kPi / 6.0 * di * di * di;
     for (const SieveBand& b : p.bands) slack += kPi / 6.0 * std::pow(1e-3 * b.upper_mm, 3.0);
     const VolumeRatios r = volumeRatios(mix);
-    const double tolerance = 100.0 * slack / volume * (1.0 + r.fineToCoarse + r.binderToCoarse);
+    const double tolerance = 100.0 * slack / volume * (1.0 + r.fine_to_coarse + r.binder_to_coarse);
     EXPECT_NEAR(airVoidsPct(mix, particles, volume), 4.0, tolerance) << cutoff;
     // Mass balance of the specimen: particles + fine aggregate + binder = mix mass.
     const double fine = p.aggregateMass_kg - p.coarseMass_kg;

@@ -55,17 +55,27 @@ TEST(MixVolumetrics, Table41ReproducedFromItsVolumeFractions) {
   EXPECT_NEAR(mixFromTable(kSma).binderContent_pct, 6.1, 0.05);
 }
 
+TEST(MixVolumetrics, Equation4_1AndItsInverse) {
+  // Table 4.1 (Superpave, 208 gyrations): CA 64.23 %, FA 22.57 %, binder 11.96 %, air voids 1.24 %.
+  const VolumeRatios table41{22.57 / 64.23, 11.96 / 64.23};
+  EXPECT_NEAR(airVoidsFraction(0.6423, table41), 0.0124, 1e-12);
+  EXPECT_NEAR(coarseFractionAt(0.0124, table41), 0.6423, 1e-12);
+  EXPECT_NEAR(airVoidsPct(0.6423 * 3.0, 3.0, table41), 1.24, 1e-10);
+  EXPECT_EQ(airVoidsPct(1.0, 0.0, table41), 100.0);  // no specimen volume: nothing but voids
+  EXPECT_EQ(airVoidsFraction(0.6, VolumeRatios{}), 1.0 - 0.6);  // without a mix: 1 − solids
+}
+
 TEST(MixVolumetrics, ExampleDesignsGiveTheDerivedRatios) {
   // seed-figures.md: FA/CA 0.3514 and binder/CA 0.1862 (Superpave), 0.2500 and 0.2091 (SMA).
   // FA/CA is exact for 26 % and 20 % (tolerance 5e-5: the 4-digit quotation). Binder/CA moves
   // by about 1 % for the ±0.05 % rounding of a binder content quoted as 5.1 or 6.1 %: tolerance
   // 0.002.
   const VolumeRatios superpave = volumeRatios(mixPassing(26.0, 5.1));
-  EXPECT_NEAR(superpave.fineToCoarse, 0.3514, 5e-5);
-  EXPECT_NEAR(superpave.binderToCoarse, 0.1862, 0.002);
+  EXPECT_NEAR(superpave.fine_to_coarse, 0.3514, 5e-5);
+  EXPECT_NEAR(superpave.binder_to_coarse, 0.1862, 0.002);
   const VolumeRatios sma = volumeRatios(mixPassing(20.0, 6.1));
-  EXPECT_NEAR(sma.fineToCoarse, 0.2500, 5e-5);
-  EXPECT_NEAR(sma.binderToCoarse, 0.2091, 0.002);
+  EXPECT_NEAR(sma.fine_to_coarse, 0.2500, 5e-5);
+  EXPECT_NEAR(sma.binder_to_coarse, 0.2091, 0.002);
 }
 
 // G_mb of a specimen whose coarse aggregate fills `phi` of its volume, built from masses only:

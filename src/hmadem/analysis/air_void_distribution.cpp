@@ -56,8 +56,7 @@ void requireNonNegative(double value, const std::string& key, const std::string&
 void finishPieces(std::vector<AirVoidPiece>& pieces, const AirVoidParameters& parameters) {
   for (AirVoidPiece& piece : pieces) {
     piece.air_voids =
-        airVoidsFromCoarseFraction(piece.coarse_volume_m3 / piece.volume_m3,
-                                   parameters.fine_to_coarse, parameters.binder_to_coarse);
+        mix::airVoidsFraction(piece.coarse_volume_m3 / piece.volume_m3, parameters.ratios);
   }
 }
 
@@ -69,16 +68,11 @@ std::vector<double> airVoidsOf(const std::vector<AirVoidPiece>& pieces) {
 
 }  // namespace
 
-double airVoidsFromCoarseFraction(double coarseFraction, double fine_to_coarse,
-                                  double binder_to_coarse) {
-  return 1.0 - coarseFraction * (1.0 + fine_to_coarse + binder_to_coarse);
-}
-
 void checkAirVoidParameters(const AirVoidParameters& parameters, const std::string& source) {
   requireAtLeastOne(parameters.layers, "layers", source);
   requireAtLeastOne(parameters.regions, "regions", source);
-  requireNonNegative(parameters.fine_to_coarse, "fine_to_coarse", source);
-  requireNonNegative(parameters.binder_to_coarse, "binder_to_coarse", source);
+  requireNonNegative(parameters.ratios.fine_to_coarse, "fine_to_coarse", source);
+  requireNonNegative(parameters.ratios.binder_to_coarse, "binder_to_coarse", source);
 }
 
 AirVoidDistribution airVoidDistribution(const std::vector<SphereParticle>& particles,
@@ -156,8 +150,7 @@ AirVoidDistribution airVoidDistribution(const std::vector<SphereParticle>& parti
   }
   result.quadrature_error_m3 = error;
   result.coarse_fraction = result.coarse_volume_m3 / result.volume_m3;
-  result.air_voids = airVoidsFromCoarseFraction(result.coarse_fraction, parameters.fine_to_coarse,
-                                                parameters.binder_to_coarse);
+  result.air_voids = mix::airVoidsFraction(result.coarse_fraction, parameters.ratios);
   finishPieces(result.layers, parameters);
   finishPieces(result.regions, parameters);
   result.hi_vertical = heterogeneityIndex(airVoidsOf(result.layers));

@@ -10,7 +10,7 @@
 // contribute nothing. Spheres are summed as they are: overlaps between spheres (contact overlaps,
 // or the members of one clump) count twice.
 //
-// The simulated particles are the coarse aggregate. Air voids follow eq. 4-1,
+// The simulated particles are the coarse aggregate. Air voids follow eq. 4-1 (mix/volumetrics.hpp),
 // V_v = 1 − V_CA − V_FA − V_binder with V_FA = r_fa·V_CA and V_binder = r_b·V_CA (the fine
 // aggregate and binder fill the voids in proportion to the mix design); with r_fa = r_b = 0 they
 // are one minus the solid fraction.
@@ -22,6 +22,7 @@
 #include "hmadem/analysis/specimen_bounds.hpp"
 #include "hmadem/analysis/sphere_volumes.hpp"
 #include "hmadem/core/types.hpp"
+#include "hmadem/mix/volumetrics.hpp"
 
 namespace hmadem::analysis {
 
@@ -31,10 +32,9 @@ struct SphereParticle {
 };
 
 struct AirVoidParameters {
-  int layers = 10;                // horizontal layers of equal thickness (chapter 7: 10)
-  int regions = 6;                // concentric regions of equal area (chapter 7: 6)
-  double fine_to_coarse = 0.0;    // r_fa = V_FA / V_CA of the mix (eq. 4-1)
-  double binder_to_coarse = 0.0;  // r_b = V_binder / V_CA of the mix (eq. 4-1)
+  int layers = 10;           // horizontal layers of equal thickness (chapter 7: 10)
+  int regions = 6;           // concentric regions of equal area (chapter 7: 6)
+  mix::VolumeRatios ratios;  // r_fa = V_FA / V_CA and r_b = V_binder / V_CA (eq. 4-1)
   QuadratureOptions quadrature;
 };
 
@@ -67,10 +67,6 @@ struct AirVoidDistribution {
   double volume_outside_m3 = 0.0;            // particle volume outside the bounds, not counted
   double quadrature_error_m3 = 0.0;          // sum of the quadrature's error estimates
 };
-
-// eq. 4-1 of the founding document.
-double airVoidsFromCoarseFraction(double coarseFraction, double fine_to_coarse,
-                                  double binder_to_coarse);
 
 // Throws InputError naming the key ("layers", "regions", "fine_to_coarse", "binder_to_coarse").
 void checkAirVoidParameters(const AirVoidParameters& parameters, const std::string& source);

@@ -23,7 +23,8 @@ std::size_t attachClump(Scene& scene, const ClumpShape& shape, const Vec3 centre
   if (!(d > 0.0) || !(density > 0.0)) throw std::invalid_argument("addClump: D_e and ρ > 0");
   Particles& particles = scene.particles;
   RigidBodies& bodies = scene.bodies;
-  const double mass = density * kPi / 6.0 * d * d * d;  // V = π D_e³/6 by definition of D_e
+  const double volume = kPi / 6.0 * d * d * d;  // V = π D_e³/6 by definition of D_e
+  const double mass = density * kPi / 6.0 * d * d * d;
   double sphereVolumes = 0.0;
   for (double r : shape.radius) sphereVolumes += r * r * r;
   const auto b = static_cast<std::int32_t>(bodies.size());
@@ -38,8 +39,8 @@ std::size_t attachClump(Scene& scene, const ClumpShape& shape, const Vec3 centre
     members.push_back(static_cast<std::uint32_t>(p));
     offsets.push_back(d * shape.offset[m]);
   }
-  bodies.addBody(centre, orientation, mass, density * std::pow(d, 5) * shape.principalInertia,
-                 members, offsets);
+  bodies.addBody(centre, orientation, mass, volume,
+                 density * std::pow(d, 5) * shape.principalInertia, members, offsets);
   bodies.velocity.back() = velocity;
   placeClumpMembers(bodies, particles);
   return static_cast<std::size_t>(b);

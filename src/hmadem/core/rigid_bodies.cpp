@@ -3,7 +3,7 @@
 namespace hmadem {
 
 std::size_t RigidBodies::addBody(const Vec3& centreOfMass, const Quat& q, double mass_kg,
-                                 const Vec3& principalInertia_kg_m2,
+                                 double volume_m3, const Vec3& principalInertia_kg_m2,
                                  const std::vector<std::uint32_t>& members,
                                  const std::vector<Vec3>& offsets) {
   position.push_back(centreOfMass);
@@ -12,6 +12,7 @@ std::size_t RigidBodies::addBody(const Vec3& centreOfMass, const Quat& q, double
   angularMomentum.push_back(Vec3::Zero());
   angularVelocity.push_back(Vec3::Zero());
   mass.push_back(mass_kg);
+  volume.push_back(volume_m3);
   principalInertia.push_back(principalInertia_kg_m2);
   member.insert(member.end(), members.begin(), members.end());
   memberOffset.insert(memberOffset.end(), offsets.begin(), offsets.end());

@@ -22,6 +22,7 @@ struct RigidBodies {
   std::vector<Vec3> angularMomentum;   // world, N·m·s, at the half step, with the inertial scale
   std::vector<Vec3> angularVelocity;   // world, rad/s, derived from angularMomentum each step
   std::vector<double> mass;            // kg, true mass of the union (gravity acts on it)
+  std::vector<double> volume;          // m³, of the union of the members (π D_e³/6 for a clump)
   std::vector<Vec3> principalInertia;  // kg·m², true, about the centre of mass
   std::vector<std::uint32_t> memberStart{0};  // members of body b: [memberStart[b], [b + 1])
   std::vector<std::uint32_t> member;          // particle index of each member
@@ -35,8 +36,8 @@ struct RigidBodies {
   // Appends a body at rest; members and their principal-frame offsets go in together. Returns
   // the body's index. The caller points particles.body of the members at it.
   std::size_t addBody(const Vec3& centreOfMass, const Quat& orientation, double mass_kg,
-                      const Vec3& principalInertia_kg_m2, const std::vector<std::uint32_t>& members,
-                      const std::vector<Vec3>& offsets);
+                      double volume_m3, const Vec3& principalInertia_kg_m2,
+                      const std::vector<std::uint32_t>& members, const std::vector<Vec3>& offsets);
 
   // World inertia tensor R diag(I) Rᵀ of body b (true, without the inertial scale).
   Mat3 worldInertia(std::size_t b) const;

@@ -6,6 +6,7 @@
 
 #include "hmadem/io/specimen_writer.hpp"
 #include "hmadem/io/vtk_writer.hpp"
+#include "hmadem/mix/volumetrics.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -55,7 +56,8 @@ void RunOutput::checkDensity(double airVoids_pct, double cycle, std::string_view
   if (!(airVoids_pct < 0.0)) return;
   // Eq. 4-1: V_v = 1 − V_CA·(1 + V_FA/V_CA + V_be/V_CA), so the spheres' own solid fraction is
   // V_CA = (1 − V_v) / (1 + ratios). Equal spheres fill at most 0.74 without overlapping.
-  const double coarse = (1.0 - airVoids_pct / 100.0) / (1.0 + fineToCoarse_ + binderToCoarse_);
+  const double coarse =
+      mix::coarseFractionAt(airVoids_pct / 100.0, {fineToCoarse_, binderToCoarse_});
   constexpr double kDensestSpherePacking = 0.7405;
   const bool overlap = coarse > kDensestSpherePacking;
   const std::string why =

@@ -43,22 +43,38 @@ VolumeRatios volumeRatios(const MixDesign& mix) {
   const double ps = 100.0 - mix.binderContent_pct;
   const SpecificGravities g = specificGravities(mix);
   VolumeRatios r;
-  r.fineToCoarse = pCut / (100.0 - pCut);
-  r.binderToCoarse = (g.effectiveBinder_pct / mix.gb) / (ps * (1.0 - pCut / 100.0) / mix.gsb);
+  r.fine_to_coarse = pCut / (100.0 - pCut);
+  r.binder_to_coarse = (g.effectiveBinder_pct / mix.gb) / (ps * (1.0 - pCut / 100.0) / mix.gsb);
   return r;
+}
+
+double airVoidsFraction(double coarseFraction, const VolumeRatios& ratios) {
+  return 1.0 - coarseFraction * (1.0 + ratios.fine_to_coarse + ratios.binder_to_coarse);
+}
+
+double coarseFractionAt(double airVoidsFraction, const VolumeRatios& ratios) {
+  return (1.0 - airVoidsFraction) / (1.0 + ratios.fine_to_coarse + ratios.binder_to_coarse);
 }
 
 Volumetrics volumetricsFromCoarseFraction(const MixDesign& mix, double coarseFraction) {
   const VolumeRatios r = volumeRatios(mix);
   Volumetrics v;
   v.coarse_pct = 100.0 * coarseFraction;
-  v.fine_pct = v.coarse_pct * r.fineToCoarse;
-  v.binder_pct = v.coarse_pct * r.binderToCoarse;
-  v.airVoids_pct = 100.0 - v.coarse_pct - v.fine_pct - v.binder_pct;  // eq. 4-1
+  v.fine_pct = v.coarse_pct * r.fine_to_coarse;
+  v.binder_pct = v.coarse_pct * r.binder_to_coarse;
+  // Eq. 4-1 summed from the parts this report gives (V_v = 1 − V_CA − V_FA − V_be), which is
+  // airVoidsFraction to the last digit or two; summed so, the parts add up to 100 as printed.
+  v.airVoids_pct = 100.0 - v.coarse_pct - v.fine_pct - v.binder_pct;
   v.gmm_pct = 100.0 - v.airVoids_pct;
   v.vma_pct = 100.0 - v.coarse_pct - v.fine_pct;
   v.vfa_pct = v.vma_pct > 0.0 ? 100.0 * v.binder_pct / v.vma_pct : 0.0;
   return v;
+}
+
+double airVoidsPct(double coarseAggregateVolume, double specimenVolume,
+                   const VolumeRatios& ratios) {
+  if (specimenVolume <= 0.0) return 100.0;
+  return 100.0 * airVoidsFraction(coarseAggregateVolume / specimenVolume, ratios);
 }
 
 double airVoidsPct(const MixDesign& mix, double coarseAggregateVolume, double specimenVolume) {

@@ -21,10 +21,20 @@
 
 namespace hmadem::mix {
 
+// The ratios of eq. 4-1, the one struct of them: the mix reader computes them, the scenario
+// carries them, summary.json's `specimen` object stores them (`fine_to_coarse`,
+// `binder_to_coarse`), and the protocols' curve, `hmadem voids` and the study read them. Both are
+// 0 without a mix, so that the air voids are 1 − solid fraction.
 struct VolumeRatios {
-  double fineToCoarse = 0.0;    // V_FA / V_CA
-  double binderToCoarse = 0.0;  // V_be / V_CA (effective binder)
+  double fine_to_coarse = 0.0;    // V_FA / V_CA
+  double binder_to_coarse = 0.0;  // V_be / V_CA (effective binder)
 };
+
+// Eq. 4-1 as fractions of the specimen volume: V_v = 1 − V_CA·(1 + V_FA/V_CA + V_be/V_CA), where
+// V_CA is the solid fraction of the simulated (coarse) particles. The one place it is computed.
+double airVoidsFraction(double coarseFraction, const VolumeRatios& ratios);
+// Eq. 4-1 solved for V_CA: the solid fraction of the simulated particles at air voids V_v.
+double coarseFractionAt(double airVoidsFraction, const VolumeRatios& ratios);
 
 struct SpecificGravities {
   double gmm = 0.0;
@@ -51,8 +61,9 @@ struct Volumetrics {
 // `coarseFraction` of its total volume, by eq. 4-1.
 Volumetrics volumetricsFromCoarseFraction(const MixDesign& mix, double coarseFraction);
 
-// What the protocols call: air voids % by eq. 4-1 from the volume of the simulated particles and
-// the specimen's total (mold) volume, any consistent unit.
+// Air voids % by eq. 4-1 from the solid volume of the simulated particles and the specimen's
+// total (mold) volume, any consistent unit; 100 when the specimen has no volume.
+double airVoidsPct(double coarseAggregateVolume, double specimenVolume, const VolumeRatios& ratios);
 double airVoidsPct(const MixDesign& mix, double coarseAggregateVolume, double specimenVolume);
 
 }  // namespace hmadem::mix

@@ -91,7 +91,7 @@ KneadingResult compactKneading(Simulation& sim, const KneadingDefinition& kneadi
       row.plateCount(), kneading.plateWidth_mm, kneading.seatTime_s, kneading.wheelLoad_N,
       kneading.platePressure_kPa, kneading.cyclePeriod_s);
 
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
   const auto wallStart = std::chrono::steady_clock::now();
   const std::uint64_t startStep = scene.step;
   KneadingResult result;

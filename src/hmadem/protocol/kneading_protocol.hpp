@@ -35,7 +35,7 @@ struct KneadingResult {
 };
 
 struct KneadingFrame {
-  VoidsRatios ratios;
+  mix::VolumeRatios ratios;
   double area_m2 = 0.0;  // the box's inner length × width
   double length_m = 0.0;
   double width_m = 0.0;

@@ -49,7 +49,7 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
   SpecimenFrame frame;
   frame.area_m2 = area;
   frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
   KneadingFrame kneadingFrame;
   kneadingFrame.ratios = frame.ratios;
   kneadingFrame.area_m2 = area;

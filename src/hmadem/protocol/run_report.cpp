@@ -14,7 +14,8 @@
 
 namespace hmadem::protocol {
 
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsRatios ratios) {
+nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+                            const mix::VolumeRatios& ratios) {
   nlohmann::json j;
   j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
   if (mold.shape == MoldShape::Cylinder) {
@@ -25,8 +26,8 @@ nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsR
   }
   j["bottom_mm"] = 0.0;
   j["height_mm"] = height_mm;
-  j["fine_to_coarse"] = ratios.fineToCoarse;
-  j["binder_to_coarse"] = ratios.binderToCoarse;
+  j["fine_to_coarse"] = ratios.fine_to_coarse;
+  j["binder_to_coarse"] = ratios.binder_to_coarse;
   return j;
 }
 
@@ -60,8 +61,7 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   json["threads"] = omp_get_max_threads();
   json["seed"] = definition.seed;
   json["inertial_mass_scale"] = scene.inertialMassScale;
-  const VoidsRatios ratios{definition.mix.fineToCoarse, definition.mix.binderToCoarse};
-  json["specimen"] = specimenJson(definition.mold, end.height_mm, ratios);
+  json["specimen"] = specimenJson(definition.mold, end.height_mm, definition.mix.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   json["film"] = filmJson(definition.film);
@@ -141,8 +141,8 @@ CompactionOutputs::CompactionOutputs(const RunOptions& options,
 }
 
 void useMix(io::RunOutput& output, const SceneDefinition& definition) {
-  output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
+  output.setDensityCheck(definition.mix.ratios.fine_to_coarse,
+                         definition.mix.ratios.binder_to_coarse, overlapKey(definition));
   for (const std::string& note : definition.mix.notes) {
     output.log().print("mix: note: {}", note);
     output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));
@@ -151,8 +151,8 @@ void useMix(io::RunOutput& output, const SceneDefinition& definition) {
 
 void CompactionOutputs::useMix(const SceneDefinition& definition) {
   protocol::useMix(output, definition);
-  settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
+  settle.setDensityCheck(definition.mix.ratios.fine_to_coarse,
+                         definition.mix.ratios.binder_to_coarse, overlapKey(definition));
 }
 
 void CompactionOutputs::announcePlan(const io::RunPlan& plan) {

@@ -19,7 +19,8 @@ namespace hmadem::protocol {
 
 // The `specimen` object that `hmadem voids RUN_DIR` reads: mold shape and size, bottom, height,
 // and the eq. 4-1 ratios.
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsRatios ratios);
+nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+                            const mix::VolumeRatios& ratios);
 
 // The settle stage's part of summary.json.
 nlohmann::json settleJson(const SettleResult& settled);

@@ -33,7 +33,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
 
   const auto start = std::chrono::steady_clock::now();
   io::RunSummary summary;
@@ -55,7 +55,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   summary.steps = static_cast<std::int64_t>(scene.step);
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
   const double voids = airVoidsPct(volume, frame.area_m2, result.height_m, frame.ratios);
   summary.final = {units::toMm(result.height_m), voids, 100.0 - voids, 0.0};
   nlohmann::json json = io::toJson(summary);

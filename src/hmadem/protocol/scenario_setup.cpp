@@ -114,8 +114,7 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
   target.length_m = mold.length_mm * units::mm;
   target.width_m = mold.width_mm * units::mm;
   const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
-  const mix::VolumeRatios volume = mix::volumeRatios(mixFile.design);
-  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string(), mixFile.notes,
+  ratios = {mix::volumeRatios(mixFile.design), resolved.string(), mixFile.notes,
             mix::binderFilmThickness_um(mixFile.design)};
 
   ParticleDefinition p;
@@ -226,7 +225,8 @@ FilmDefaults filmDefaults(const ParticleDefinition& particles, const MixRatios& 
   std::vector<double> radii(particles.diameters_m.size());
   for (std::size_t p = 0; p < radii.size(); ++p) radii[p] = 0.5 * particles.diameters_m[p];
   const double shell =
-      mix::masticShellThickness_m(radii, mix.fineToCoarse + mix.binderToCoarse) / units::um;
+      mix::masticShellThickness_m(radii, mix.ratios.fine_to_coarse + mix.ratios.binder_to_coarse) /
+      units::um;
   if (shell > 0.0) defaults.shell_um = shell;
   defaults.binderFilm_um = mix.binderFilm_um;
   return defaults;

@@ -11,6 +11,7 @@
 #include "hmadem/contact/contact_model.hpp"
 #include "hmadem/core/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/mix/volumetrics.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
 #include "hmadem/protocol/film_setup.hpp"
 #include "hmadem/protocol/particle_shapes.hpp"
@@ -50,8 +51,7 @@ struct EngineSettings {
 // Volume ratios of fine aggregate and binder to the simulated coarse aggregate (eq. 4-1); zero
 // without a mix, so that air voids are 1 − solid fraction.
 struct MixRatios {
-  double fineToCoarse = 0.0;
-  double binderToCoarse = 0.0;
+  mix::VolumeRatios ratios;
   std::string mixFile;             // empty without a mix
   std::vector<std::string> notes;  // what the mix reader assumed (mix::Mix::notes), for log.txt
   std::optional<double> binderFilm_um;  // T_F of the mix (mix/film_thickness.hpp)

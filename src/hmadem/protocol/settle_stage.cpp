@@ -82,7 +82,7 @@ SettleResult settle(Simulation& sim, const SettleDefinition& definition, const S
   const double startTime = scene.time;
   const std::uint64_t startStep = scene.step;
   const auto wallStart = std::chrono::steady_clock::now();
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
 
   SettleResult result;
   output.snapshot(scene, 0.0, units::toMm(packingTop(scene.particles, frame.bottom_m)));

@@ -39,7 +39,7 @@ struct SettleResult {
 struct SpecimenFrame {
   double area_m2 = 0.0;
   double bottom_m = 0.0;
-  VoidsRatios ratios;
+  mix::VolumeRatios ratios;
   std::size_t bottomWall = 0;  // the wall whose vertical load is reported as pressure
 };
 

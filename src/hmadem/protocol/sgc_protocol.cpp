@@ -117,7 +117,7 @@ SgcResult compactSgc(Simulation& sim, const SgcDefinition& sgc, const SgcFrame& 
         kTopPlaten, scene.walls[kTopPlaten].pose.orientation, gyration, t0));
   }
 
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
   const std::uint64_t startStep = scene.step;
   const auto wallStart = std::chrono::steady_clock::now();
   double pressureSum = servo.pressure_Pa(scene), work = 0.0, previousHeight = platenHeight(scene);

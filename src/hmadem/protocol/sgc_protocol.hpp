@@ -43,7 +43,7 @@ struct SgcResult {
 };
 
 struct SgcFrame {
-  VoidsRatios ratios;
+  mix::VolumeRatios ratios;
   double area_m2 = 0.0;
   double radius_m = 0.0;
   double meanDiameter_m = 0.0;

@@ -75,7 +75,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = kBottomPlaten;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
   SgcFrame sgcFrame;
   sgcFrame.ratios = frame.ratios;
   sgcFrame.area_m2 = frame.area_m2;

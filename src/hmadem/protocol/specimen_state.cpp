@@ -12,17 +12,19 @@ double packingTop(const Particles& particles, double bottom_m) {
   return top - bottom_m;
 }
 
-double totalParticleVolume(const Particles& particles) {
+double solidVolume_m3(const Scene& scene) {
+  const Particles& particles = scene.particles;
   double sum = 0.0;
-  for (std::size_t p = 0; p < particles.size(); ++p) sum += particles.volume(p);
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    if (particles.body[p] < 0) sum += particles.volume(p);
+  }
+  for (double v : scene.bodies.volume) sum += v;
   return sum;
 }
 
-double airVoidsPct(double particleVolume_m3, double area_m2, double height_m, VoidsRatios ratios) {
-  const double total = area_m2 * height_m;
-  if (total <= 0.0) return 100.0;
-  const double coarse = particleVolume_m3 / total;
-  return 100.0 * (1.0 - coarse * (1.0 + ratios.fineToCoarse + ratios.binderToCoarse));
+double airVoidsPct(double solidVolume_m3, double area_m2, double height_m,
+                   const mix::VolumeRatios& ratios) {
+  return mix::airVoidsPct(solidVolume_m3, area_m2 * height_m, ratios);
 }
 
 }  // namespace hmadem::protocol

@@ -74,7 +74,7 @@ VibratoryResult compactVibratory(Simulation& sim, const VibratoryDefinition& vib
       driver.force().static_N, driver.force().amplitude_N, driver.force().frequency_Hz,
       vibratory.headMass_kg, scene.inertialMassScale, vibratory.headWeight ? " + weight" : "");
 
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
   const auto wallStart = std::chrono::steady_clock::now();
   const std::uint64_t startStep = scene.step;
   const int totalCycles =

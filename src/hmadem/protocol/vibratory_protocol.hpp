@@ -39,7 +39,7 @@ struct VibratoryResult {
 };
 
 struct VibratoryFrame {
-  VoidsRatios ratios;
+  mix::VolumeRatios ratios;
   double area_m2 = 0.0;
 };
 

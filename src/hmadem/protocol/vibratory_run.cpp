@@ -52,7 +52,7 @@ int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
   SpecimenFrame frame;
   frame.area_m2 = area;
   frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
   VibratoryFrame vibratoryFrame;
   vibratoryFrame.ratios = frame.ratios;
   vibratoryFrame.area_m2 = area;

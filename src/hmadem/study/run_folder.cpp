@@ -118,8 +118,8 @@ RunFolderSpecimen readRunFolder(const std::string& runDir, int snapshot) {
   }
   out.bounds.bottom_m = requireNumber(s, "bottom_mm", summaryPath) * kMm;
   out.bounds.height_m = requireNumber(s, "height_mm", summaryPath) * kMm;
-  out.fineToCoarse = requireNumber(s, "fine_to_coarse", summaryPath);
-  out.binderToCoarse = requireNumber(s, "binder_to_coarse", summaryPath);
+  out.ratios.fine_to_coarse = requireNumber(s, "fine_to_coarse", summaryPath);
+  out.ratios.binder_to_coarse = requireNumber(s, "binder_to_coarse", summaryPath);
   out.specimenCsv = (run / "specimen.csv").string();
   if (snapshot >= 0) {
     const std::string indexPath = (run / "snapshots" / "index.csv").string();

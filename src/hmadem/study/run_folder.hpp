@@ -14,8 +14,7 @@ namespace hmadem::study {
 struct RunFolderSpecimen {
   std::string specimenCsv;  // particles (x_mm, y_mm, z_mm, radius_mm)
   analysis::SpecimenBounds bounds;
-  double fineToCoarse = 0.0;  // eq. 4-1 ratios of the run's mix
-  double binderToCoarse = 0.0;
+  mix::VolumeRatios ratios;  // eq. 4-1 ratios of the run's mix
 };
 
 // One row of snapshots/index.csv.

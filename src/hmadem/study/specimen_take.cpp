@@ -30,8 +30,7 @@ TakenSpecimen takeSpecimen(const std::string& runDir, const StudyPlan& plan) {
   parameters.layers = plan.layers;
   parameters.regions = plan.regions;
   if (plan.voids == VoidsBasis::mix) {
-    parameters.fine_to_coarse = run.fineToCoarse;
-    parameters.binder_to_coarse = run.binderToCoarse;
+    parameters.ratios = run.ratios;
   }
   TakenSpecimen best;
   best.target_air_voids_pct = plan.targetAirVoids_pct;
