@@ -5,30 +5,19 @@
 
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "commands.hpp"
 #include "hmadem/analysis/air_void_distribution.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/io/summary_json.hpp"
-#include "hmadem/io/svg_plot.hpp"
-#include "hmadem/study/run_folder.hpp"
-#include "voids_report.hpp"
+#include "hmadem/io/voids_report.hpp"
 
 namespace hmadem::app {
 namespace {
 
 using analysis::SpecimenShape;
-using nlohmann::json;
-namespace fs = std::filesystem;
 constexpr double kMm = 1e-3;
 
 struct VoidsOptions {
@@ -45,23 +34,10 @@ struct VoidsOptions {
   bool hasBottom = false, hasFine = false, hasBinder = false;
 };
 
-// The run-folder contract (issue 7): summary.json's `specimen` object gives the bounds and ratios;
-// the final specimen.csv, or snapshot K's specimen from snapshots/index.csv with its height.
-VoidsInput fromRunDir(const VoidsOptions& o) {
-  const study::RunFolderSpecimen run = study::readRunFolder(o.runDir, o.snapshot);
-  VoidsInput in;
-  in.specimenCsv = run.specimenCsv;
-  in.bounds = run.bounds;
-  in.ratios = run.ratios;
-  in.outputDir =
-      o.snapshot >= 0
-          ? (fs::path(o.runDir) / ("voids_snapshot_" + std::to_string(o.snapshot))).string()
-          : o.runDir;
-  return in;
-}
-
-VoidsInput fromFlags(const VoidsOptions& o) {
-  VoidsInput in;
+// --specimen with the bounds as flags; a run folder's come from its summary.json
+// (io::voidsInputOf).
+io::VoidsInput fromFlags(const VoidsOptions& o) {
+  io::VoidsInput in;
   in.specimenCsv = o.specimen;
   if (o.hasDiameter == (o.hasWidth || o.hasLength)) {
     throw InputError(
@@ -91,7 +67,7 @@ ExitCode runVoids(const VoidsOptions& o) {
     throw InputError({"", "RUN_DIR", std::nullopt, "either RUN_DIR or --specimen"},
                      "give one specimen source");
   }
-  VoidsInput in = o.runDir.empty() ? fromFlags(o) : fromRunDir(o);
+  io::VoidsInput in = o.runDir.empty() ? fromFlags(o) : io::voidsInputOf(o.runDir, o.snapshot);
   if (!o.runDir.empty() && (o.hasDiameter || o.hasWidth || o.hasLength)) {
     throw InputError({"", o.hasDiameter ? "--diameter-mm" : "--width-mm", std::nullopt,
                       "the mold from RUN_DIR/summary.json"},
@@ -104,33 +80,19 @@ ExitCode runVoids(const VoidsOptions& o) {
   }
   if (o.hasFine) in.ratios.fine_to_coarse = o.ratios.fine_to_coarse;
   if (o.hasBinder) in.ratios.binder_to_coarse = o.ratios.binder_to_coarse;
-  analysis::checkSpecimenBounds(in.bounds, o.runDir.empty() ? "" : o.runDir + "/summary.json");
   analysis::AirVoidParameters parameters;
   parameters.layers = o.layers;
   parameters.regions = o.regions;
-  parameters.ratios = in.ratios;
-  analysis::checkAirVoidParameters(parameters, "");
-  const fs::path out(in.outputDir);
-  if (fs::exists(out / "voids.json") && !o.force) {
-    throw InputError({(out / "voids.json").string(), "-o", std::nullopt, "--force to overwrite"},
-                     "output exists");
-  }
-  const auto particles = study::readSpecimenCsv(in.specimenCsv);
-  const auto d = analysis::airVoidDistribution(particles, in.bounds, parameters);
-  fs::create_directories(out);
-  const std::vector<std::string> files = {
-      (out / "voids.json").string(), (out / "voids.csv").string(), (out / "voids.svg").string()};
-  io::writeJsonFile(files[0], voidsReport(d, in, o.snapshot));
-  writeVoidsCsv(files[1], d);
-  writeVoidsPlot(files[2], d, in.bounds);
+  const io::VoidsResult result = io::writeVoidsReport(in, parameters, o.force);
+  const analysis::AirVoidDistribution& d = result.voids;
   const auto number = [](double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : "-"; };
   fmt::print(
       "{} particles ({} cut by the bounds, {} outside): air voids {:.3f} %, HI vertical {}, "
       "lateral {}\n",
       d.particles, d.particles_partly_outside, d.particles_outside, 100.0 * d.air_voids,
       number(d.hi_vertical), number(d.hi_lateral));
-  for (const std::string& note : undefinedIndexNotes(d, in)) fmt::print("note: {}\n", note);
-  fmt::print("wrote {}, {}, {}\n", files[0], files[1], files[2]);
+  for (const std::string& note : result.notes) fmt::print("note: {}\n", note);
+  fmt::print("wrote {}, {}, {}\n", result.files[0], result.files[1], result.files[2]);
   return 0;
 }
 

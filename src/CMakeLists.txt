@@ -23,7 +23,7 @@ hmadem_library(analysis DIRS analysis DEPENDS hmadem_mix Boost::headers)
 # The DEM engine: scene, walls, broad phase, contact laws, integration, wall drivers.
 hmadem_library(engine DIRS core geometry neighbor contact motion control DEPENDS hmadem_rheology)
 # Files: scenario reader, CSV/JSON/VTK writers, checkpoints, progress.
-hmadem_library(io DIRS io DEPENDS hmadem_engine hmadem_mix tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+hmadem_library(io DIRS io DEPENDS hmadem_engine hmadem_mix hmadem_analysis tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # Protocols and studies tie everything together.
 hmadem_library(protocol DIRS protocol study
                DEPENDS hmadem_engine hmadem_io hmadem_mix hmadem_analysis hmadem_rheology)

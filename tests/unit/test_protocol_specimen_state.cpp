@@ -39,11 +39,15 @@ TEST(SpecimenState, ClumpSolidVolumeIsTheUnionOfItsMembers) {
   EXPECT_DOUBLE_EQ(solidVolume_m3(scene), kPi / 6.0 * de * de * de);
   const double memberSum = scene.particles.volume(0) + scene.particles.volume(1);
   EXPECT_GT(memberSum - solidVolume_m3(scene), 0.15 * exact);  // the lens, no longer twice
+  // Each member's share weights its slab parts (the SGC's particle air voids) to the union.
+  EXPECT_DOUBLE_EQ(solidShare(scene, 0), solidShare(scene, 1));
+  EXPECT_DOUBLE_EQ(solidShare(scene, 0) * memberSum, solidVolume_m3(scene));
 
   // A free sphere beside it adds its own volume; air voids by eq. 4-1 follow the union.
   scene.particles.addSphere(Vec3(0.03, 0.0, 0.05), 0.004, 2650.0);
   const double solid = exact + sphereVolume(0.004);
   EXPECT_NEAR(solidVolume_m3(scene), solid, 2e-4 * solid);
+  EXPECT_EQ(solidShare(scene, 2), 1.0);
   const double area = 0.05 * 0.05, height = 0.02;
   const mix::VolumeRatios ratios{0.25, 0.2};
   EXPECT_NEAR(airVoidsPct(solidVolume_m3(scene), area, height, ratios),

@@ -7,6 +7,7 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/folder_lock.hpp"
+#include "hmadem/io/run_folder.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -14,17 +15,17 @@ namespace {
 namespace fs = std::filesystem;
 
 // Files a run writes at the top of its folder (docs/formats/outputs.md).
-constexpr std::array kRunFiles = {"curve.csv", "summary.json", "specimen.csv", "log.txt"};
+constexpr std::array kRunFiles = {kCurveCsv, kSummaryJson, kSpecimenCsv, kLogTxt};
 
 bool isSnapshotFile(const std::string& name) {
   const auto startsWith = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
   return startsWith("snapshot_") || startsWith("specimen_") || startsWith("walls_") ||
-         name == "index.csv" || name == "snapshots.pvd";
+         name == kSnapshotIndexCsv || name == "snapshots.pvd";
 }
 
 void removeEarlierRun(const fs::path& dir) {
   for (const char* name : kRunFiles) fs::remove(dir / name);
-  const fs::path snapshots = dir / "snapshots";
+  const fs::path snapshots = dir / kSnapshotsDir;
   if (!fs::is_directory(snapshots)) return;
   for (const auto& entry : fs::directory_iterator(snapshots)) {
     if (entry.is_regular_file() && isSnapshotFile(entry.path().filename().string())) {
@@ -38,7 +39,7 @@ void removeEarlierRun(const fs::path& dir) {
 bool holdsNothing(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().filename() == FolderLock::fileName()) continue;
-    const bool emptySnapshots = entry.path().filename() == "snapshots" && entry.is_directory() &&
+    const bool emptySnapshots = entry.path().filename() == kSnapshotsDir && entry.is_directory() &&
                                 fs::is_empty(entry.path());
     if (!emptySnapshots) return false;
   }
@@ -80,7 +81,7 @@ OutputDir OutputDir::create(const std::string& path, bool force) {
   std::optional<FolderLock> lock = FolderLock::tryAcquire(path);
   if (!lock) throw lockedBy(path);
   if (existed && !holdsNothing(dir)) removeEarlierRun(dir);
-  fs::create_directories(dir / "snapshots", ec);
+  fs::create_directories(dir / kSnapshotsDir, ec);
   if (ec) {
     throw InputError({path, "", std::nullopt, "a folder that can be created"},
                      "cannot create output folder: " + ec.message());

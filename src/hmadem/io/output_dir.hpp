@@ -24,7 +24,7 @@ class OutputDir {
   // `path`/`name`, e.g. file("curve.csv").
   std::string file(const std::string& name) const;
   // `path`/snapshots.
-  std::string snapshots() const { return file("snapshots"); }
+  std::string snapshots() const { return file("snapshots"); }  // kSnapshotsDir
 
  private:
   OutputDir(std::string path, std::shared_ptr<FolderLock> lock)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/specimen_writer.hpp"
 #include "hmadem/io/vtk_writer.hpp"
 #include "hmadem/mix/volumetrics.hpp"
@@ -28,8 +29,8 @@ RunOutput::RunOutput(const std::string& directory, bool force,
                      std::vector<std::string> extraColumns,
                      std::shared_ptr<io::RunWarnings> warnings)
     : dir_(io::OutputDir::create(directory, force)),
-      log_(dir_.file("log.txt"), false),
-      curve_(dir_.file("curve.csv"), allColumns(std::move(extraColumns))),
+      log_(dir_.file(kLogTxt), false),
+      curve_(dir_.file(kCurveCsv), allColumns(std::move(extraColumns))),
       snapshots_(dir_.snapshots()),
       warnings_(warnings ? std::move(warnings) : std::make_shared<io::RunWarnings>()) {
   // Console lines scroll above the progress line instead of tearing it.
@@ -147,7 +148,7 @@ int RunOutput::snapshot(const Scene& scene, double cycle, double height_mm) {
 }
 
 void RunOutput::writeSpecimen(const Scene& scene) {
-  io::writeSpecimenCsv(dir_.file("specimen.csv"), viewOf(scene));
+  io::writeSpecimenCsv(dir_.file(kSpecimenCsv), viewOf(scene));
 }
 
 }  // namespace hmadem::io

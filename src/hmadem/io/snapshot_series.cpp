@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/specimen_writer.hpp"
 
 namespace hmadem::io {
@@ -21,7 +22,7 @@ std::string join(const std::string& dir, const std::string& name) {
 }  // namespace
 
 SnapshotSeries::SnapshotSeries(std::string snapshotsDir)
-    : dir_(std::move(snapshotsDir)), index_(join(dir_, "index.csv")) {}
+    : dir_(std::move(snapshotsDir)), index_(join(dir_, kSnapshotIndexCsv)) {}
 
 std::string SnapshotSeries::vtpName(int index) {
   return fmt::format("snapshot_{:04d}.vtp", index);

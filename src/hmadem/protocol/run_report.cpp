@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/motion/time_step.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
@@ -16,19 +17,15 @@ namespace hmadem::protocol {
 
 nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
                             const mix::VolumeRatios& ratios) {
-  nlohmann::json j;
-  j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
-  if (mold.shape == MoldShape::Cylinder) {
-    j["diameter_mm"] = mold.diameter_mm;
-  } else {
-    j["length_mm"] = mold.length_mm;
-    j["width_mm"] = mold.width_mm;
-  }
-  j["bottom_mm"] = 0.0;
-  j["height_mm"] = height_mm;
-  j["fine_to_coarse"] = ratios.fine_to_coarse;
-  j["binder_to_coarse"] = ratios.binder_to_coarse;
-  return j;
+  io::SpecimenRecord s;
+  s.shape = mold.shape == MoldShape::Cylinder ? analysis::SpecimenShape::cylinder
+                                              : analysis::SpecimenShape::box;
+  s.diameter_mm = mold.diameter_mm;
+  s.length_mm = mold.length_mm;
+  s.width_mm = mold.width_mm;
+  s.height_mm = height_mm;
+  s.ratios = ratios;
+  return io::specimenJson(s);
 }
 
 nlohmann::json settleJson(const SettleResult& s) {
@@ -113,7 +110,7 @@ int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& 
   const io::RunWarnings& warnings = output.warnings();
   summary["warnings"] = warnings.toJson();
   summary["strict"] = options.strict;
-  io::writeJsonFile(output.dir().file("summary.json"), summary);
+  io::writeJsonFile(output.dir().file(io::kSummaryJson), summary);
   output.finishWarnings();
   if (options.strict && warnings.count() > 0 && code == 0) {
     output.log().print("--strict: {} warning(s), exit code 1", warnings.count());

@@ -43,7 +43,8 @@ double particleVoidsPct(const Scene& scene, const SgcFrame& frame, double height
   const double top = real ? height_m : std::numeric_limits<double>::max();
   double volume = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    volume += analysis::sphereSlabVolume(p.position[i].z(), p.radius[i], 0.0, top);
+    const double slab = analysis::sphereSlabVolume(p.position[i].z(), p.radius[i], 0.0, top);
+    volume += p.body[i] < 0 ? slab : solidShare(scene, i) * slab;
   }
   const double area = real ? frame.area_m2 / std::cos(moldTilt(scene)) : frame.area_m2;
   return airVoidsPct(volume, area, height_m, frame.ratios);

@@ -22,6 +22,18 @@ double solidVolume_m3(const Scene& scene) {
   return sum;
 }
 
+double solidShare(const Scene& scene, std::size_t p) {
+  const Particles& particles = scene.particles;
+  const std::int32_t b = particles.body[p];
+  if (b < 0) return 1.0;
+  const RigidBodies& bodies = scene.bodies;
+  double members = 0.0;
+  for (std::uint32_t m = bodies.memberBegin(b); m < bodies.memberEnd(b); ++m) {
+    members += particles.volume(bodies.member[m]);
+  }
+  return bodies.volume[b] / members;
+}
+
 double airVoidsPct(double solidVolume_m3, double area_m2, double height_m,
                    const mix::VolumeRatios& ratios) {
   return mix::airVoidsPct(solidVolume_m3, area_m2 * height_m, ratios);

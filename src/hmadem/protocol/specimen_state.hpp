@@ -16,6 +16,10 @@ double packingTop(const Particles& particles, double bottom_m);
 // overlap counts once. Contact overlaps between separate particles still count twice, as in the
 // founding document.
 double solidVolume_m3(const Scene& scene);
+// The share of particle p's sphere volume that is solid: 1 for a free sphere; for a member of a
+// clump, the body's volume over the sum of its members' sphere volumes (< 1 where they overlap).
+// Weighting each member's part of a slab by it counts the clump as its body's volume.
+double solidShare(const Scene& scene, std::size_t p);
 // Air voids (%) of a specimen of cross-section `area_m2` and height `height_m` (eq. 4-1).
 double airVoidsPct(double solidVolume_m3, double area_m2, double height_m,
                    const mix::VolumeRatios& ratios);

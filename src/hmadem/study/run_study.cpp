@@ -9,6 +9,7 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/folder_lock.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/study/child_process.hpp"
 #include "hmadem/study/correlation_report.hpp"
@@ -38,14 +39,14 @@ void finishSpecimen(SpecimenRunResult& r, const StudyPlan& plan, const std::stri
   const std::string tmp = specimenTmpDir(dir, spec);
   if (r.exitCode != 0) return;
   try {
-    const auto summary = io::readJsonFile((fs::path(tmp) / "summary.json").string());
+    const auto summary = io::readJsonFile(io::runFile(tmp, io::kSummaryJson));
     if (summary.value("status", "") != "done") {
       r.exitCode = 1;
       r.message = "summary.json status is " + summary.value("status", std::string("missing"));
       return;
     }
     const TakenSpecimen taken = takeSpecimen(tmp, plan);
-    io::writeJsonFile((fs::path(tmp) / "voids.json").string(), takenJson(taken, plan));
+    io::writeJsonFile(io::runFile(tmp, io::kVoidsJson), takenJson(taken, plan));
     fs::rename(tmp, specimenDir(dir, spec));
   } catch (const std::exception& e) {
     r.exitCode = 1;
@@ -62,8 +63,8 @@ void aggregate(const StudyPlan& plan, const std::vector<SpecimenSpec>& specimens
     const fs::path folder = specimenDir(dir, spec);
     if (specimenFinished(folder.string())) {
       row.status = "done";
-      row.voids = io::readJsonFile((folder / "voids.json").string());
-      row.summary = io::readJsonFile((folder / "summary.json").string());
+      row.voids = io::readJsonFile((folder / io::kVoidsJson).string());
+      row.summary = io::readJsonFile((folder / io::kSummaryJson).string());
       outcomes.push_back({spec.row->id, spec.codes, (*row.voids)["hi_vertical"].get<double>(),
                           (*row.voids)["hi_lateral"].get<double>()});
     } else if (fs::exists(specimenTmpDir(dir, spec))) {
@@ -168,7 +169,7 @@ int runStudy(const StudyOptions& options) {
                            static_cast<double>(pending.size() - finished);
         if (r.exitCode == 0) {
           const auto v = io::readJsonFile(
-              (fs::path(specimenDir(options.outputDir, *r.spec)) / "voids.json").string());
+              io::runFile(specimenDir(options.outputDir, *r.spec), io::kVoidsJson));
           fmt::print(
               "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
               "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",

@@ -4,25 +4,21 @@
 #include <filesystem>
 
 #include "hmadem/core/error.hpp"
-#include "hmadem/study/run_folder.hpp"
+#include "hmadem/io/run_folder.hpp"
+#include "hmadem/io/voids_report.hpp"
 
 namespace hmadem::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json percents(const std::vector<analysis::AirVoidPiece>& pieces) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : pieces) out.push_back(100.0 * p.air_voids);
-  return out;
-}
-
 }  // namespace
 
 TakenSpecimen takeSpecimen(const std::string& runDir, const StudyPlan& plan) {
-  const RunFolderSpecimen run = readRunFolder(runDir);
-  const std::string indexPath = (fs::path(runDir) / "snapshots" / "index.csv").string();
-  const auto entries = readSnapshotIndex(indexPath);
+  const io::RunFolderSpecimen run = io::readRunFolder(runDir);
+  const std::string indexPath =
+      (fs::path(runDir) / io::kSnapshotsDir / io::kSnapshotIndexCsv).string();
+  const auto entries = io::readSnapshotIndex(indexPath);
   if (entries.empty()) {
     throw InputError({indexPath, "", std::nullopt, "at least one snapshot"}, "no snapshots");
   }
@@ -43,7 +39,7 @@ TakenSpecimen takeSpecimen(const std::string& runDir, const StudyPlan& plan) {
     if (plan.takeAt == TakeAt::end && i + 1 != entries.size()) continue;
     analysis::SpecimenBounds bounds = run.bounds;
     bounds.height_m = e.height_mm * 1e-3;
-    const auto particles = readSpecimenCsv((fs::path(runDir) / "snapshots" / e.specimen).string());
+    const auto particles = io::readSpecimenCsv(io::snapshotSpecimenCsv(runDir, e));
     auto d = analysis::airVoidDistribution(particles, bounds, parameters);
     const double voids = 100.0 * d.air_voids;
     above = above || voids >= plan.targetAirVoids_pct;
@@ -64,23 +60,17 @@ TakenSpecimen takeSpecimen(const std::string& runDir, const StudyPlan& plan) {
 }
 
 nlohmann::json takenJson(const TakenSpecimen& t, const StudyPlan& plan) {
-  const auto& d = t.voids;
-  return {{"take", plan.takeAt == TakeAt::end ? "end" : "air_voids"},
-          {"air_voids_basis", plan.voids == VoidsBasis::mix ? "mix" : "skeleton"},
-          {"target_air_voids_pct", t.target_air_voids_pct},
-          {"target_bracketed", t.target_bracketed},
-          {"snapshot", t.snapshot},
-          {"cycle", t.cycle},
-          {"height_mm", t.height_mm},
-          {"air_voids_pct", 100.0 * d.air_voids},
-          {"snapshots_air_voids_pct_range", {t.min_air_voids_pct, t.max_air_voids_pct}},
-          {"vertical_pct", percents(d.layers)},
-          {"lateral_pct", percents(d.regions)},
-          {"hi_vertical", d.hi_vertical},
-          {"hi_lateral", d.hi_lateral},
-          {"particles", d.particles},
-          {"particles_partly_outside", d.particles_partly_outside},
-          {"particles_outside", d.particles_outside}};
+  nlohmann::json out = io::voidsProfileJson(t.voids);
+  out.update(nlohmann::json{
+      {"take", plan.takeAt == TakeAt::end ? "end" : "air_voids"},
+      {"air_voids_basis", plan.voids == VoidsBasis::mix ? "mix" : "skeleton"},
+      {"target_air_voids_pct", t.target_air_voids_pct},
+      {"target_bracketed", t.target_bracketed},
+      {"snapshot", t.snapshot},
+      {"cycle", t.cycle},
+      {"height_mm", t.height_mm},
+      {"snapshots_air_voids_pct_range", {t.min_air_voids_pct, t.max_air_voids_pct}}});
+  return out;
 }
 
 }  // namespace hmadem::study

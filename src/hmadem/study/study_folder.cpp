@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/io/run_folder.hpp"
 
 namespace hmadem::study {
 namespace {
@@ -109,12 +110,12 @@ io::FolderLock prepareStudyFolder(const std::string& dir, const std::string& pla
 
 bool specimenFinished(const std::string& specimenDir) {
   const fs::path dir(specimenDir);
-  if (!fs::is_regular_file(dir / "summary.json") || !fs::is_regular_file(dir / "voids.json")) {
+  if (!fs::is_regular_file(dir / io::kSummaryJson) || !fs::is_regular_file(dir / io::kVoidsJson)) {
     return false;
   }
   try {
-    const auto summary = nlohmann::json::parse(readWholeFile((dir / "summary.json").string()));
-    const auto voids = nlohmann::json::parse(readWholeFile((dir / "voids.json").string()));
+    const auto summary = nlohmann::json::parse(readWholeFile((dir / io::kSummaryJson).string()));
+    const auto voids = nlohmann::json::parse(readWholeFile((dir / io::kVoidsJson).string()));
     return summary.value("status", "") == "done" && voids.is_object();
   } catch (const std::exception&) {
     return false;  // half-written JSON

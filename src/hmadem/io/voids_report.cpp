@@ -1,18 +1,22 @@
-#include "voids_report.hpp"
+#include "hmadem/io/voids_report.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/io/run_folder.hpp"
+#include "hmadem/io/summary_json.hpp"
 #include "hmadem/io/svg_plot.hpp"
 
-namespace hmadem::app {
+namespace hmadem::io {
 
 using analysis::SpecimenShape;
 using nlohmann::json;
 namespace {
+namespace fs = std::filesystem;
 constexpr double kMm = 1e-3;
 
 json percents(const std::vector<analysis::AirVoidPiece>& pieces) {
@@ -66,7 +70,18 @@ std::vector<std::string> undefinedIndexNotes(const analysis::AirVoidDistribution
   return notes;
 }
 
-json voidsReport(const analysis::AirVoidDistribution& d, const VoidsInput& in, int snapshot) {
+json voidsProfileJson(const analysis::AirVoidDistribution& d) {
+  return {{"air_voids_pct", 100.0 * d.air_voids},
+          {"vertical_pct", percents(d.layers)},
+          {"lateral_pct", percents(d.regions)},
+          {"hi_vertical", d.hi_vertical},
+          {"hi_lateral", d.hi_lateral},
+          {"particles", d.particles},
+          {"particles_partly_outside", d.particles_partly_outside},
+          {"particles_outside", d.particles_outside}};
+}
+
+json voidsReport(const analysis::AirVoidDistribution& d, const VoidsInput& in) {
   const analysis::SpecimenBounds& b = in.bounds;
   json specimen = {{"shape", b.shape == SpecimenShape::cylinder ? "cylinder" : "box"},
                    {"bottom_mm", b.bottom_m / kMm},
@@ -77,29 +92,22 @@ json voidsReport(const analysis::AirVoidDistribution& d, const VoidsInput& in, i
   json regionX = json::array({0.0}), regionY = json::array({0.0});
   for (const auto& r : d.regions)
     regionX.push_back(r.upper_m / kMm), regionY.push_back(r.upper_y_m / kMm);
-  json out = {
+  json out = voidsProfileJson(d);
+  out.update(json{
       {"specimen_csv", in.specimenCsv},
-      {"snapshot", snapshot >= 0 ? json(snapshot) : json(nullptr)},
+      {"snapshot", in.snapshot >= 0 ? json(in.snapshot) : json(nullptr)},
       {"specimen", specimen},
       {"fine_to_coarse", in.ratios.fine_to_coarse},
       {"binder_to_coarse", in.ratios.binder_to_coarse},
-      {"air_voids_pct", 100.0 * d.air_voids},
       {"coarse_aggregate_pct", 100.0 * d.coarse_fraction},
-      {"vertical_pct", percents(d.layers)},
-      {"lateral_pct", percents(d.regions)},
-      {"hi_vertical", d.hi_vertical},
-      {"hi_lateral", d.hi_lateral},
       {"layers", d.layers.size()},
       {"regions", d.regions.size()},
       {"layer_bounds_mm", layerBounds},
-      {"particles", d.particles},
       {"particles_inside", d.particles_inside},
-      {"particles_partly_outside", d.particles_partly_outside},
-      {"particles_outside", d.particles_outside},
       {"particle_volume_outside_mm3", d.volume_outside_m3 / (kMm * kMm * kMm)},
       {"partly_outside_rule", "a particle cut by the specimen bounds counts with its part inside"},
       {"quadrature_error_estimate_mm3", d.quadrature_error_m3 / (kMm * kMm * kMm)},
-      {"notes", undefinedIndexNotes(d, in)}};
+      {"notes", undefinedIndexNotes(d, in)}});
   if (b.shape == SpecimenShape::cylinder) {
     out["specimen"]["diameter_mm"] = b.diameter_m / kMm;
     out["region_radii_mm"] = regionX;
@@ -110,6 +118,41 @@ json voidsReport(const analysis::AirVoidDistribution& d, const VoidsInput& in, i
     out["region_half_width_mm"] = regionY;
   }
   return out;
+}
+
+VoidsInput voidsInputOf(const std::string& runDir, int snapshot) {
+  const RunFolderSpecimen run = readRunFolder(runDir, snapshot);
+  VoidsInput in;
+  in.specimenCsv = run.specimenCsv;
+  in.bounds = run.bounds;
+  in.ratios = run.ratios;
+  in.snapshot = snapshot;
+  in.boundsSource = runFile(runDir, kSummaryJson);
+  in.outputDir =
+      snapshot >= 0 ? runFile(runDir, "voids_snapshot_" + std::to_string(snapshot)) : runDir;
+  return in;
+}
+
+VoidsResult writeVoidsReport(const VoidsInput& in, analysis::AirVoidParameters parameters,
+                             bool force) {
+  analysis::checkSpecimenBounds(in.bounds, in.boundsSource);
+  parameters.ratios = in.ratios;
+  analysis::checkAirVoidParameters(parameters, "");
+  const std::string jsonPath = runFile(in.outputDir, kVoidsJson);
+  if (fs::exists(jsonPath) && !force) {
+    throw InputError({jsonPath, "-o", std::nullopt, "--force to overwrite"}, "output exists");
+  }
+  VoidsResult result;
+  result.voids =
+      analysis::airVoidDistribution(readSpecimenCsv(in.specimenCsv), in.bounds, parameters);
+  const analysis::AirVoidDistribution& d = result.voids;
+  fs::create_directories(in.outputDir);
+  result.files = {jsonPath, runFile(in.outputDir, kVoidsCsv), runFile(in.outputDir, kVoidsSvg)};
+  writeJsonFile(result.files[0], voidsReport(d, in));
+  writeVoidsCsv(result.files[1], d);
+  writeVoidsPlot(result.files[2], d, in.bounds);
+  result.notes = undefinedIndexNotes(d, in);
+  return result;
 }
 
 void writeVoidsCsv(const std::string& path, const analysis::AirVoidDistribution& d) {
@@ -143,7 +186,7 @@ void writeVoidsPlot(const std::string& path, const analysis::AirVoidDistribution
     rs.push_back(0.5 * (r.lower_m + r.upper_m) / d.regions.back().upper_m);
     ls.push_back(100.0 * r.air_voids);
   }
-  io::SvgChart chart;
+  SvgChart chart;
   const auto index = [](double v) {
     return std::isfinite(v) ? fmt::format("{:.3f}", v) : std::string("undefined");
   };
@@ -157,4 +200,4 @@ void writeVoidsPlot(const std::string& path, const analysis::AirVoidDistribution
   chart.write(path);
 }
 
-}  // namespace hmadem::app
+}  // namespace hmadem::io

@@ -9,8 +9,11 @@
 
 #include "hmadem/mix/mix_file.hpp"
 
-namespace hmadem::app {
+namespace hmadem::io {
 
 nlohmann::json mixReport(const mix::Mix& mix, const std::string& file);
 
-}  // namespace hmadem::app
+// The text report `hmadem mix` prints without --json, drawn from mixReport's object.
+void printMixReport(const nlohmann::json& report);
+
+}  // namespace hmadem::io

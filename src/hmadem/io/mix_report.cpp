@@ -1,4 +1,4 @@
-#include "mix_report.hpp"
+#include "hmadem/io/mix_report.hpp"
 
 #include <fmt/core.h>
 
@@ -7,21 +7,17 @@
 
 #include "hmadem/core/types.hpp"
 #include "hmadem/mix/bailey.hpp"
+#include "hmadem/mix/cutoff_study.hpp"
 #include "hmadem/mix/particle_sizes.hpp"
 #include "hmadem/mix/specimen.hpp"
 #include "hmadem/mix/superpave_criteria.hpp"
 #include "hmadem/mix/volumetrics.hpp"
 
-namespace hmadem::app {
+namespace hmadem::io {
 namespace {
 
 using nlohmann::json;
 using namespace hmadem::mix;
-
-// Cut-offs of the founding document's cut-off study (ch. 4) and its standard specimen.
-const std::vector<double> kStudyCutoffs_mm{9.5, 4.75, 2.36, 1.18};
-constexpr double kStudyDiameter_m = 0.150;
-constexpr double kStudyHeight_m = 0.115;
 
 json optionalNumber(const std::optional<double>& v) {
   return v ? json(*v) : json(nullptr);
@@ -52,13 +48,6 @@ json volumetricsJson(const MixDesign& d, const Volumetrics& v) {
           {"gmm_pct", v.gmm_pct},
           {"vma_pct", known(d, v.vma_pct)},
           {"vfa_pct", known(d, v.vfa_pct)}};
-}
-
-// Volumetrics of a specimen from the volume of its particles (eq. 4-1).
-Volumetrics specimenVolumetrics(const MixDesign& d, const SpecimenParticles& p, double volume) {
-  double particles = 0.0;
-  for (double di : p.diameters_m) particles += kPi / 6.0 * di * di * di;
-  return volumetricsFromCoarseFraction(d, particles / volume);
 }
 
 // AASHTO M 323: nominal maximum aggregate size and the criteria at the design air voids, VMA and
@@ -196,32 +185,24 @@ json mixReport(const Mix& mix, const std::string& file) {
   }
 
   // The cut-off study: the same mix in a 150 mm × 115 mm specimen at the target air voids.
-  SpecimenTarget study;
-  study.diameter_m = kStudyDiameter_m;
-  study.height_m = kStudyHeight_m;
-  study.airVoids_pct = mix.specimen && mix.specimen->height_m ? mix.specimen->airVoids_pct : 4.0;
+  const CutoffStudy study =
+      cutoffStudy(d, mix.specimen && mix.specimen->height_m ? mix.specimen->airVoids_pct : 4.0);
   json cutoffs = json::array();
-  for (double cutoff : kStudyCutoffs_mm) {
-    if (!d.gradation.covers(cutoff) || cutoff >= d.gradation.maximumSize_mm()) continue;
-    MixDesign at = d;
-    at.cutoff_mm = cutoff;
-    const SpecimenParticles p = specimenParticles(at, study);
-    const VolumeRatios ratios = volumeRatios(at);
-    const Volumetrics v = specimenVolumetrics(at, p, crossSectionArea_m2(study) * kStudyHeight_m);
-    cutoffs.push_back({{"cutoff_mm", cutoff},
-                       {"particles", p.diameters_m.size()},
-                       {"coarse_mass_g", 1e3 * p.coarseMass_kg},
-                       {"fine_to_coarse", ratios.fine_to_coarse},
-                       {"binder_to_coarse", ratios.binder_to_coarse},
-                       {"coarse_aggregate_pct", v.coarse_pct},
-                       {"air_voids_pct", v.airVoids_pct}});
+  for (const CutoffStudyRow& row : study.rows) {
+    cutoffs.push_back({{"cutoff_mm", row.cutoff_mm},
+                       {"particles", row.particles},
+                       {"coarse_mass_g", 1e3 * row.coarseMass_kg},
+                       {"fine_to_coarse", row.ratios.fine_to_coarse},
+                       {"binder_to_coarse", row.ratios.binder_to_coarse},
+                       {"coarse_aggregate_pct", row.volumetrics.coarse_pct},
+                       {"air_voids_pct", row.volumetrics.airVoids_pct}});
   }
-  report["cutoff_study"] = {{"diameter_mm", 1e3 * kStudyDiameter_m},
-                            {"height_mm", 1e3 * kStudyHeight_m},
-                            {"air_voids_pct", study.airVoids_pct},
-                            {"mix_mass_g", 1e3 * specimenMixMass_kg(d, study)},
+  report["cutoff_study"] = {{"diameter_mm", 1e3 * study.specimen.diameter_m},
+                            {"height_mm", 1e3 * *study.specimen.height_m},
+                            {"air_voids_pct", study.specimen.airVoids_pct},
+                            {"mix_mass_g", 1e3 * study.mixMass_kg},
                             {"cutoffs", cutoffs}};
   return report;
 }
 
-}  // namespace hmadem::app
+}  // namespace hmadem::io

@@ -1,18 +1,17 @@
-#include "hmadem/study/run_folder.hpp"
+#include "hmadem/io/run_folder.hpp"
 
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/csv_reader.hpp"
 #include "hmadem/io/summary_json.hpp"
 
-namespace hmadem::study {
+namespace hmadem::io {
 namespace {
 
 using nlohmann::json;
@@ -51,6 +50,51 @@ double toNumber(const std::string& text, const std::string& path, const std::str
 }
 
 }  // namespace
+
+std::string runFile(const std::string& dir, const std::string& name) {
+  return (fs::path(dir) / name).string();
+}
+
+json specimenJson(const SpecimenRecord& s) {
+  json j;
+  j["shape"] = s.shape == analysis::SpecimenShape::cylinder ? "cylinder" : "box";
+  if (s.shape == analysis::SpecimenShape::cylinder) {
+    j["diameter_mm"] = s.diameter_mm;
+  } else {
+    j["length_mm"] = s.length_mm;
+    j["width_mm"] = s.width_mm;
+  }
+  j["bottom_mm"] = s.bottom_mm;
+  j["height_mm"] = s.height_mm;
+  j["fine_to_coarse"] = s.ratios.fine_to_coarse;
+  j["binder_to_coarse"] = s.ratios.binder_to_coarse;
+  return j;
+}
+
+SpecimenRecord readSpecimenRecord(const json& summary, const std::string& file) {
+  if (!summary.contains("specimen") || !summary["specimen"].is_object()) {
+    throw InputError({file, "specimen", std::nullopt, "an object"}, "missing");
+  }
+  const json& s = summary["specimen"];
+  const std::string shape = s.value("shape", "");
+  SpecimenRecord out;
+  if (shape == "cylinder") {
+    out.shape = analysis::SpecimenShape::cylinder;
+    out.diameter_mm = requireNumber(s, "diameter_mm", file);
+  } else if (shape == "box") {
+    out.shape = analysis::SpecimenShape::box;
+    out.length_mm = requireNumber(s, "length_mm", file);
+    out.width_mm = requireNumber(s, "width_mm", file);
+  } else {
+    throw InputError({file, "specimen.shape", std::nullopt, "\"cylinder\" or \"box\""},
+                     "is '" + shape + "'");
+  }
+  out.bottom_mm = requireNumber(s, "bottom_mm", file);
+  out.height_mm = requireNumber(s, "height_mm", file);
+  out.ratios.fine_to_coarse = requireNumber(s, "fine_to_coarse", file);
+  out.ratios.binder_to_coarse = requireNumber(s, "binder_to_coarse", file);
+  return out;
+}
 
 // CsvTable reads numbers only, and the vtp and specimen columns of index.csv are file names.
 std::vector<SnapshotEntry> readSnapshotIndex(const std::string& path) {
@@ -95,34 +139,31 @@ std::vector<SnapshotEntry> readSnapshotIndex(const std::string& path) {
   return entries;
 }
 
+std::vector<SnapshotEntry> readSnapshotIndexOf(const std::string& runDir) {
+  return readSnapshotIndex((fs::path(runDir) / kSnapshotsDir / kSnapshotIndexCsv).string());
+}
+
+std::string snapshotSpecimenCsv(const std::string& runDir, const SnapshotEntry& entry) {
+  return (fs::path(runDir) / kSnapshotsDir / entry.specimen).string();
+}
+
 RunFolderSpecimen readRunFolder(const std::string& runDir, int snapshot) {
-  const fs::path run(runDir);
-  const std::string summaryPath = (run / "summary.json").string();
-  const json summary = io::readJsonFile(summaryPath);
-  if (!summary.contains("specimen") || !summary["specimen"].is_object()) {
-    throw InputError({summaryPath, "specimen", std::nullopt, "an object"}, "missing");
-  }
-  const json& s = summary["specimen"];
-  const std::string shape = s.value("shape", "");
+  const std::string summaryPath = runFile(runDir, kSummaryJson);
+  const SpecimenRecord record = readSpecimenRecord(readJsonFile(summaryPath), summaryPath);
   RunFolderSpecimen out;
-  if (shape == "cylinder") {
-    out.bounds.shape = analysis::SpecimenShape::cylinder;
-    out.bounds.diameter_m = requireNumber(s, "diameter_mm", summaryPath) * kMm;
-  } else if (shape == "box") {
-    out.bounds.shape = analysis::SpecimenShape::box;
-    out.bounds.length_m = requireNumber(s, "length_mm", summaryPath) * kMm;
-    out.bounds.width_m = requireNumber(s, "width_mm", summaryPath) * kMm;
+  out.bounds.shape = record.shape;
+  if (record.shape == analysis::SpecimenShape::cylinder) {
+    out.bounds.diameter_m = record.diameter_mm * kMm;
   } else {
-    throw InputError({summaryPath, "specimen.shape", std::nullopt, "\"cylinder\" or \"box\""},
-                     "is '" + shape + "'");
+    out.bounds.length_m = record.length_mm * kMm;
+    out.bounds.width_m = record.width_mm * kMm;
   }
-  out.bounds.bottom_m = requireNumber(s, "bottom_mm", summaryPath) * kMm;
-  out.bounds.height_m = requireNumber(s, "height_mm", summaryPath) * kMm;
-  out.ratios.fine_to_coarse = requireNumber(s, "fine_to_coarse", summaryPath);
-  out.ratios.binder_to_coarse = requireNumber(s, "binder_to_coarse", summaryPath);
-  out.specimenCsv = (run / "specimen.csv").string();
+  out.bounds.bottom_m = record.bottom_mm * kMm;
+  out.bounds.height_m = record.height_mm * kMm;
+  out.ratios = record.ratios;
+  out.specimenCsv = runFile(runDir, kSpecimenCsv);
   if (snapshot >= 0) {
-    const std::string indexPath = (run / "snapshots" / "index.csv").string();
+    const std::string indexPath = (fs::path(runDir) / kSnapshotsDir / kSnapshotIndexCsv).string();
     const auto entries = readSnapshotIndex(indexPath);
     const auto it = std::find_if(entries.begin(), entries.end(),
                                  [&](const SnapshotEntry& e) { return e.index == snapshot; });
@@ -131,13 +172,13 @@ RunFolderSpecimen readRunFolder(const std::string& runDir, int snapshot) {
                        "no snapshot " + std::to_string(snapshot));
     }
     out.bounds.height_m = it->height_mm * kMm;
-    out.specimenCsv = (run / "snapshots" / it->specimen).string();
+    out.specimenCsv = snapshotSpecimenCsv(runDir, *it);
   }
   return out;
 }
 
 std::vector<analysis::SphereParticle> readSpecimenCsv(const std::string& path) {
-  const io::CsvTable table = io::CsvTable::read(path);
+  const CsvTable table = CsvTable::read(path);
   const auto& x = table.column("x_mm");
   const auto& y = table.column("y_mm");
   const auto& z = table.column("z_mm");
@@ -153,4 +194,4 @@ std::vector<analysis::SphereParticle> readSpecimenCsv(const std::string& path) {
   return particles;
 }
 
-}  // namespace hmadem::study
+}  // namespace hmadem::io
