@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "hmadem/core/clump_builder.hpp"
+#include "hmadem/engine/clump_builder.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 
 namespace hmadem::protocol {

@@ -4,7 +4,7 @@
 // ratios of fine aggregate and binder to coarse aggregate at 0); with a mix they follow eq. 4-1
 // (mix/volumetrics.hpp).
 
-#include "hmadem/core/scene.hpp"
+#include "hmadem/engine/scene.hpp"
 #include "hmadem/mix/volumetrics.hpp"
 
 namespace hmadem::protocol {
