@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_kneading")
@@ -63,17 +63,11 @@ subprocess.run(["rm", "-rf", "out"])
 r = run("run", scenario, "-o", "out", "--threads", "2")
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
 
-for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv",
-             "settle/curve.csv"]:
-    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
-with open("out/curve.csv") as f:
-    rows = list(csv.DictReader(f))
-for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
-               "kinetic_energy_J", "height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate"]:
-    check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+rows, summary = check_run_folder(
+    check, "out", files=["settle/curve.csv"],
+    columns=["height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate"], keys=["kneading"])
 passes = [float(row["cycle"]) for row in rows]
 check(passes == [0, 1, 2, 3, 4], f"one row per pass 0..4 ({passes})")
-summary = json.load(open("out/summary.json")) if os.path.isfile("out/summary.json") else {}
 dt = summary.get("time_step_s", 1.0)
 times = [float(row["time_s"]) for row in rows]
 # Speed setting 50: 0.6 s per cycle (table 6.1), a pass is half of it.
@@ -91,11 +85,6 @@ for row in rows[1:]:
     check(abs(float(row["wheel_load_N"]) - p * 1e3 * 0.01905 * 0.1) < 1e-6 * p, "wheel load = pressure x plate area")
     check(float(row["height_min_mm"]) <= float(row["height_mm"]) <= float(row["height_max_mm"]), "mean between lowest and highest plate")
 
-for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
-            "specimen", "kneading"]:
-    check(key in summary, f"summary.json has {key}")
-for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
-    check(key in summary.get("final", {}), f"summary.final has {key}")
 check(summary.get("protocol") == "kneading", "protocol is kneading")
 check(summary.get("final", {}).get("cycle") == 4, "final at pass 4")
 check(100 < summary.get("particles", 0) <= 600, f"a small specimen ({summary.get('particles')} particles)")

@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_settle")
@@ -50,24 +50,12 @@ r = run("run", scenario, "-o", "out", "--threads", "2", "--set", "scenario.seed=
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr})")
 
 # Output contract.
-for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv"]:
-    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
-with open("out/curve.csv") as f:
-    rows = list(csv.DictReader(f))
-for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
-               "kinetic_energy_J"]:
-    check(column in rows[0], f"curve.csv has {column}")
+rows, summary = check_run_folder(check, "out")
 check(len(rows) >= 5, "curve.csv has rows")
 times = [float(row["time_s"]) for row in rows]
 check(times == sorted(times), "curve.csv time increases")
 heights = [float(row["height_mm"]) for row in rows]
 check(heights[-1] < heights[0], "the column settles (height falls)")
-summary = json.load(open("out/summary.json"))
-for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
-            "specimen"]:
-    check(key in summary, f"summary.json has {key}")
-for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
-    check(key in summary.get("final", {}), f"summary.final has {key}")
 check(summary.get("protocol") == "settle", "protocol is settle")
 check(summary.get("particles") == 300, "300 particles")
 check(summary.get("seed") == 4, "--set scenario.seed=4 applied")

@@ -11,7 +11,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc")
@@ -67,14 +67,10 @@ subprocess.run(["rm", "-rf", "out"])
 r = run("run", scenario, "-o", "out", "--threads", "2")
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
 
-for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv",
-             "settle/curve.csv"]:
-    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
-with open("out/curve.csv") as f:
-    rows = list(csv.DictReader(f))
-for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
-               "kinetic_energy_J", "air_voids_particles_pct", "inertial_number", "kinetic_to_work"]:
-    check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+rows, summary = check_run_folder(
+    check, "out", files=["settle/curve.csv"],
+    columns=["air_voids_particles_pct", "inertial_number", "kinetic_to_work"],
+    keys=["n_ini", "n_des", "n_max", "quasi_static"])
 cycles = [float(row["cycle"]) for row in rows]
 check(cycles == [0, 1, 2, 3, 4, 5], f"one row per gyration 0..5 ({cycles})")
 heights = [float(row["height_mm"]) for row in rows]
@@ -89,12 +85,6 @@ for row in rows[1:]:
     check(abs(float(row["gmm_pct"]) + float(row["air_voids_pct"]) - 100.0) < 1e-9, "%Gmm = 100 - air voids")
     check(float(row["inertial_number"]) > 0.0, "inertial number reported")
 
-summary = json.load(open("out/summary.json"))
-for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
-            "specimen", "n_ini", "n_des", "n_max", "quasi_static"]:
-    check(key in summary, f"summary.json has {key}")
-for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
-    check(key in summary.get("final", {}), f"summary.final has {key}")
 check(summary.get("protocol") == "sgc", "protocol is sgc")
 check(summary.get("final", {}).get("cycle") == 5, "final at gyration 5")
 check(300 < summary.get("particles", 0) <= 2500, f"a small specimen ({summary.get('particles')} particles)")

@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write  # noqa: E402
+from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_vibratory")
@@ -62,19 +62,14 @@ subprocess.run(["rm", "-rf", "out"])
 r = run("run", scenario, "-o", "out", "--threads", "2")
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
 
-for name in ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv",
-             "settle/curve.csv"]:
-    check(os.path.isfile(os.path.join("out", name)), f"{name} written")
-with open("out/curve.csv") as f:
-    rows = list(csv.DictReader(f))
-for column in ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
-               "kinetic_energy_J", "max_pressure_kPa", "head_amplitude_mm", "lift_off_fraction"]:
-    check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+rows, summary = check_run_folder(
+    check, "out", files=["settle/curve.csv"],
+    columns=["max_pressure_kPa", "head_amplitude_mm", "lift_off_fraction"], keys=["vibratory"])
 cycles = [float(row["cycle"]) for row in rows]
 check(cycles == list(range(16)), f"one row per vibration cycle 0..15 ({cycles})")
 times = [float(row["time_s"]) for row in rows]
 # Each row one vibration period (1/60 s) after the last, within one time step.
-dt = json.load(open("out/summary.json")).get("time_step_s", 1.0) if os.path.isfile("out/summary.json") else 1.0
+dt = summary.get("time_step_s", 1.0)
 check(all(abs((b - a) - 1.0 / 60.0) <= dt + 1e-12 for a, b in zip(times[1:], times[2:])),
       f"rows 1/60 s apart ({times[:4]})")
 heights = [float(row["height_mm"]) for row in rows]
@@ -95,12 +90,6 @@ for row in rows[4:]:
     check(float(row["head_amplitude_mm"]) > 0.0, "the head vibrates")
     check(abs(float(row["gmm_pct"]) + float(row["air_voids_pct"]) - 100.0) < 1e-9, "%Gmm = 100 - air voids")
 
-summary = json.load(open("out/summary.json"))
-for key in ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second", "final",
-            "specimen", "vibratory"]:
-    check(key in summary, f"summary.json has {key}")
-for key in ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]:
-    check(key in summary.get("final", {}), f"summary.final has {key}")
 check(summary.get("protocol") == "vibratory", "protocol is vibratory")
 check(summary.get("final", {}).get("cycle") == 15, "final at cycle 15")
 check(100 < summary.get("particles", 0) <= 600, f"a small specimen ({summary.get('particles')} particles)")

@@ -75,3 +75,37 @@ key = "mix.specimen_height_mm"
 diameter_mm = [100, 125]
 height_mm = [60, 80]
 """)
+
+
+# The output contract of a run folder (DESIGN.md "Interfaces", docs/formats/outputs.md): the files
+# every run writes, the columns every curve.csv has and the keys every summary.json has.
+RUN_FILES = ["curve.csv", "summary.json", "specimen.csv", "log.txt", "snapshots/index.csv"]
+CURVE_COLUMNS = ["time_s", "step", "cycle", "height_mm", "air_voids_pct", "gmm_pct", "pressure_kPa",
+                 "kinetic_energy_J"]
+SUMMARY_KEYS = ["protocol", "particles", "steps", "wall_seconds", "particle_steps_per_second",
+                "final", "specimen"]
+FINAL_KEYS = ["height_mm", "air_voids_pct", "gmm_pct", "cycle"]
+
+
+def check_run_folder(check, folder, files=(), columns=(), keys=()):
+    """Checks that `folder` holds the run folder contract, plus the protocol's own `files`,
+    curve.csv `columns` and summary.json `keys`; returns curve.csv's rows (dicts) and summary.json
+    (both empty where missing)."""
+    import csv
+    import json
+    import os
+    for name in [*RUN_FILES, *files]:
+        check(os.path.isfile(os.path.join(folder, name)), f"{name} written")
+    rows = []
+    if os.path.isfile(os.path.join(folder, "curve.csv")):
+        with open(os.path.join(folder, "curve.csv")) as f:
+            rows = list(csv.DictReader(f))
+    for column in [*CURVE_COLUMNS, *columns]:
+        check(column in (rows[0] if rows else {}), f"curve.csv has {column}")
+    path = os.path.join(folder, "summary.json")
+    summary = json.load(open(path)) if os.path.isfile(path) else {}
+    for key in [*SUMMARY_KEYS, *keys]:
+        check(key in summary, f"summary.json has {key}")
+    for key in FINAL_KEYS:
+        check(key in summary.get("final", {}), f"summary.final has {key}")
+    return rows, summary
