@@ -5,18 +5,13 @@
 
 #include <chrono>
 
+#include "hmadem/io/run_estimate.hpp"
+
 namespace hmadem::io {
 namespace {
 
 std::string orDash(double value, const char* format) {
   return std::isfinite(value) ? fmt::format(fmt::runtime(format), value) : "-";
-}
-
-std::string clockTime(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const auto s = static_cast<long long>(seconds + 0.5);
-  if (s >= 3600) return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
-  return fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
 }  // namespace
