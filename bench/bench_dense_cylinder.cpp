@@ -2,7 +2,10 @@
 // 4.75–12.5 mm, density 2650 kg/m³, linear contacts (k_n = 2e4 N/m, e = 0.5, μ = 0.5) at
 // dt = 2e-5 s, local damping 0.3, settled under gravity, then pushed by a plate to a dense packing
 // (10 kPa) and held. Only the dense phase is timed: particle-steps per second (N × steps / wall
-// seconds) with 1 and 2 threads. N from HMADEM_BENCH_N (default 5000).
+// seconds) with 1 and 2 threads. N from HMADEM_BENCH_N (default 5000). HMADEM_BENCH_STACK=k
+// stacks k copies of that packing in one taller mold (the scale runs: 80,000 and 320,000
+// particles without an hours-long settle); HMADEM_BENCH_CACHE=<dir> keeps the prepared packing
+// in a file there between runs.
 // DenseCylinderBurgers times the same packing with the Burgers law (table 3.1, Superpave mastic at
 // 150 °C) for the cost per particle-step against the linear law (issue 3). Its contacts are far
 // stiffer (K_m = E1·(R_a+R_b) ≈ 3e5 N/m), so its inertial mass is scaled to keep dt = 2e-5 s
@@ -16,6 +19,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "dense_packing_store.hpp"
 #include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/scenario_reader.hpp"
@@ -29,7 +33,7 @@ using namespace hmadem;
 
 constexpr double kPlatePressure_Pa = 10e3;  // 177 N on the 150 mm plate, as the peer decks
 
-Simulation prepareDensePacking(int n) {
+Simulation prepareDensePacking(int n, const std::string& cacheFile) {
   const std::string scenario = fmt::format(R"(
 [scenario]
 seed = 2026
@@ -55,6 +59,11 @@ local_damping = 0.3
   const protocol::SceneDefinition definition = protocol::readSceneDefinition(reader);
   reader.finish();
   Simulation sim(protocol::buildScene(definition));
+  const double radius = 0.075;
+  if (!cacheFile.empty() && bench::loadPacking(sim, cacheFile, radius)) {
+    sim.run(500);  // the contacts' history, which the file does not keep
+    return sim;
+  }
   // Settle: fall until the kinetic energy is small (at most 3 s of simulated time).
   const double eRef = n * sim.scene().particles.mass[0] * 9.81 * 0.008;
   while (sim.scene().time < 3.0) {
@@ -63,7 +72,6 @@ local_damping = 0.3
   }
   // Push a plate down at 0.25 m/s until it carries 10 kPa, then hold it there.
   const double top = protocol::packingTop(sim.scene().particles, 0.0);
-  const double radius = 0.075;
   sim.scene().walls.push_back(makePlate(Vec3(0, 0, top + 0.002), -Vec3::UnitZ(), radius, radius));
   const std::size_t plate = sim.scene().walls.size() - 1;
   const double target = kPlatePressure_Pa * kPi * radius * radius;
@@ -71,6 +79,7 @@ local_damping = 0.3
   while (sim.scene().walls[plate].force.z() < target && sim.scene().time < 6.0) sim.step();
   sim.scene().walls[plate].velocity.setZero();
   sim.run(2000);
+  if (!cacheFile.empty()) bench::savePacking(sim, cacheFile);
   return sim;
 }
 
@@ -78,13 +87,30 @@ const Simulation& densePacking() {
   static std::optional<Simulation> prepared;
   if (!prepared) {
     const char* env = std::getenv("HMADEM_BENCH_N");
-    prepared.emplace(prepareDensePacking(env ? std::atoi(env) : 5000));
+    const char* cache = std::getenv("HMADEM_BENCH_CACHE");
+    const char* stack = std::getenv("HMADEM_BENCH_STACK");
+    const int n = env ? std::atoi(env) : 5000;
+    const std::string file =
+        cache ? fmt::format("{}/dense-cylinder-{}.bin", cache, n) : std::string();
+    prepared.emplace(prepareDensePacking(n, file));
+    const int copies = stack ? std::atoi(stack) : 1;
+    if (copies > 1) {
+      prepared.emplace(bench::stackedPacking(prepared->scene(), copies, 0.075));
+      prepared->run(500);  // the copies settle onto each other and carry their contacts
+    }
+    // HMADEM_BENCH_ORDER=morton|shuffled renumbers the particles (the memory-order lever).
+    if (const char* order = std::getenv("HMADEM_BENCH_ORDER")) {
+      prepared.emplace(bench::reorderedPacking(prepared->scene(), order));
+      prepared->run(500);
+    }
   }
   return *prepared;
 }
 
 void timeSteps(benchmark::State& state, Simulation& sim) {
   const auto n = static_cast<double>(sim.scene().particles.size());
+  // HMADEM_BENCH_FIXED_THREADS=1: always the benchmark's thread count (no fallback to one thread).
+  if (std::getenv("HMADEM_BENCH_FIXED_THREADS") != nullptr) sim.threadGovernor().setEnabled(false);
   for (auto _ : state) sim.step();
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -95,12 +121,17 @@ void timeSteps(benchmark::State& state, Simulation& sim) {
   const double top = sim.scene().walls.back().pose.position.z();
   state.counters["solid_fraction"] = protocol::solidVolume_m3(sim.scene()) / (area * top);
   state.counters["neighbour_builds"] = static_cast<double>(sim.neighborGrid().builds());
+  state.counters["one_thread_steps"] = static_cast<double>(sim.threadGovernor().reducedSteps());
 }
 
 void DenseCylinderStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
+  const double before = bench::residentBytes();
   Simulation sim = densePacking();
+  const double bytes = bench::residentBytes() - before;
   timeSteps(state, sim);
+  // The resident memory one simulation of this packing holds (its copy made here), per particle.
+  state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
 }
 
 void DenseCylinderBurgers(benchmark::State& state) {
@@ -123,6 +154,46 @@ BENCHMARK(DenseCylinderStep)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The same packing with the mastic film (CoatedStoneLaw, issue 13): the Burgers mastic of
+// DenseCylinderBurgers as 12 µm of film on each stone (2 µm left when the stones bear), the
+// default 1 GPa stone core; its inertial mass scaled, as for Burgers, to keep dt = 2e-5 s stable.
+void DenseCylinderCoated(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  Simulation sim = densePacking();
+  Scene& scene = sim.scene();
+  scene.particleLaw = CoatedStoneLaw(BurgersLawParameters{}, MasticFilmParameters{12e-6, 2e-6},
+                                     StoneCoreParameters{});
+  scene.wallLaw = scene.particleLaw;
+  const double unscaled = criticalTimeStep(scene);
+  scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
+  timeSteps(state, sim);
+  state.counters["inertial_mass_scale"] = scene.inertialMassScale;
+}
+
+BENCHMARK(DenseCylinderCoated)
+    ->Arg(1)
+    ->Iterations(3000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The scale runs (HMADEM_BENCH_STACK = 4, 16, 64 copies of the 5,000-sphere packing): fewer
+// steps, so that 320,000 particles take minutes.
+void DenseCylinderScale(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const double before = bench::residentBytes();
+  Simulation sim = densePacking();
+  const double bytes = bench::residentBytes() - before;
+  timeSteps(state, sim);
+  state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
+}
+
+BENCHMARK(DenseCylinderScale)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(300)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(DenseCylinderBurgers)
     ->Arg(1)
