@@ -27,8 +27,8 @@ struct CompactionOutputs {
   // the console and log.txt.
   void useMix(const SceneDefinition& definition) {
     protocol::useMix(output, definition);
-    settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                           overlapKey(definition));
+    settle.setDensityCheck(definition.mix.ratios.fine_to_coarse,
+                           definition.mix.ratios.binder_to_coarse, overlapKey(definition));
   }
   // The plan in both logs and on the console; the settle stage, which runs first, measures the
   // rate for the first estimate, the compaction (whose contacts are more) for a second one.

@@ -131,7 +131,7 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
   Stage stage;
   stage.name = "knead";
   stage.output = &output;
-  stage.begin = [=](Simulation& sim) { m->volume = totalParticleVolume(sim.scene().particles); };
+  stage.begin = [=](Simulation& sim) { m->volume = solidVolume_m3(sim.scene()); };
   stage.open = [](const Scene&) { return StepVerdict{true, false, true, 0.0, ""}; };
   stage.beforeStep = [=](const Scene& scene) {
     m->plate = (**row).parameters().wheel.plateUnderWheel(scene.time);

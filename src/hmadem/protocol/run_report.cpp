@@ -7,26 +7,24 @@
 #include <variant>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/motion/density_scaling.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
 
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsRatios ratios) {
-  nlohmann::json j;
-  j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
-  if (mold.shape == MoldShape::Cylinder) {
-    j["diameter_mm"] = mold.diameter_mm;
-  } else {
-    j["length_mm"] = mold.length_mm;
-    j["width_mm"] = mold.width_mm;
-  }
-  j["bottom_mm"] = 0.0;
-  j["height_mm"] = height_mm;
-  j["fine_to_coarse"] = ratios.fineToCoarse;
-  j["binder_to_coarse"] = ratios.binderToCoarse;
-  return j;
+nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+                            const mix::VolumeRatios& ratios) {
+  io::SpecimenRecord s;
+  s.shape = mold.shape == MoldShape::Cylinder ? analysis::SpecimenShape::cylinder
+                                              : analysis::SpecimenShape::box;
+  s.diameter_mm = mold.diameter_mm;
+  s.length_mm = mold.length_mm;
+  s.width_mm = mold.width_mm;
+  s.height_mm = height_mm;
+  s.ratios = ratios;
+  return io::specimenJson(s);
 }
 
 nlohmann::json settleJson(const SettleResult& s) {
@@ -59,8 +57,7 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   json["threads"] = omp_get_max_threads();
   json["seed"] = definition.seed;
   json["inertial_mass_scale"] = scene.inertialMassScale;
-  const VoidsRatios ratios{definition.mix.fineToCoarse, definition.mix.binderToCoarse};
-  json["specimen"] = specimenJson(definition.mold, end.height_mm, ratios);
+  json["specimen"] = specimenJson(definition.mold, end.height_mm, definition.mix.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   json["film"] = filmJson(definition.film);
@@ -102,7 +99,7 @@ int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& 
   const io::RunWarnings& warnings = output.warnings();
   summary["warnings"] = warnings.toJson();
   summary["strict"] = options.strict;
-  io::writeJsonFile(output.dir().file("summary.json"), summary);
+  io::writeJsonFile(output.dir().file(io::kSummaryJson), summary);
   output.finishWarnings();
   if (options.strict && warnings.count() > 0 && code == 0) {
     output.log().print("--strict: {} warning(s), exit code 1", warnings.count());
@@ -114,8 +111,8 @@ int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& 
 }
 
 void useMix(io::RunOutput& output, const SceneDefinition& definition) {
-  output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
+  output.setDensityCheck(definition.mix.ratios.fine_to_coarse,
+                         definition.mix.ratios.binder_to_coarse, overlapKey(definition));
   for (const std::string& note : definition.mix.notes) {
     output.log().print("mix: note: {}", note);
     output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));

@@ -44,7 +44,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   summary.steps = static_cast<std::int64_t>(scene.step);
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double volume = totalParticleVolume(scene.particles);
+  const double volume = solidVolume_m3(scene);
   const double voids = airVoidsPct(volume, frame.area_m2, result.height_m, frame.ratios);
   summary.final = {units::toMm(result.height_m), voids, 100.0 - voids, 0.0};
   nlohmann::json json = io::toJson(summary);

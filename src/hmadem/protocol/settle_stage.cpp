@@ -31,7 +31,7 @@ SpecimenFrame specimenFrame(const SceneDefinition& definition) {
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = 0;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
   return frame;
 }
 
@@ -80,7 +80,7 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
                                : 0;
     clock->startTime = scene.time;
     clock->startStep = scene.step;
-    clock->volume = totalParticleVolume(scene.particles);
+    clock->volume = solidVolume_m3(scene);
     output.log().print(
         "settle: {} particles, dt = {:.4g} s, mass and weight x {:.4g}, E_ref = {:.4g} J, "
         "criterion KE < {:.3g} E_ref",

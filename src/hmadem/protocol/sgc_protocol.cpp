@@ -133,7 +133,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
       sim.addWallDriver(control::SeedPlateGyration(
           kTopPlaten, scene.walls[kTopPlaten].pose.orientation, gyration, m->t0));
     }
-    m->volume = totalParticleVolume(scene.particles);
+    m->volume = solidVolume_m3(scene);
     m->pressureSum = servo.pressure_Pa(scene);
     m->previousHeight = platenHeight(scene);
   };

@@ -27,7 +27,7 @@ struct SgcTally {
 };
 
 struct SgcFrame {
-  VoidsRatios ratios;
+  mix::VolumeRatios ratios;
   double area_m2 = 0.0;
   double radius_m = 0.0;
   double meanDiameter_m = 0.0;

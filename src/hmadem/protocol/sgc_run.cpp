@@ -47,7 +47,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
     sgc.servo.maxStrainRate_1_s = quasiStaticStrainRate(sgc, definition, scale);
   }
   SgcFrame frame;
-  frame.ratios = {definition.mix.fineToCoarse, definition.mix.binderToCoarse};
+  frame.ratios = definition.mix.ratios;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.radius_m = 0.5 * definition.mold.diameter_mm * units::mm;
   frame.meanDiameter_m = meanDiameter(definition.particles);

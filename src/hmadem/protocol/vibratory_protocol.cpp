@@ -86,7 +86,7 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
         "{:.4g}){}",
         f.static_N, f.amplitude_N, f.frequency_Hz, vibratory.headMass_kg, scene.inertialMassScale,
         vibratory.headWeight ? " + weight" : "");
-    m->volume = totalParticleVolume(scene.particles);
+    m->volume = solidVolume_m3(scene);
     m->totalCycles = std::max(1, static_cast<int>(std::ceil(vibratory.time_s / period - 1e-9)));
     m->zMin = m->zMax = scene.walls[head].pose.position.z();
     m->nextSnapshot = vibratory.snapshotInterval_s;
