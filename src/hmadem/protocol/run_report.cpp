@@ -4,30 +4,27 @@
 #include <omp.h>
 
 #include <cmath>
-#include <filesystem>
 #include <variant>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
-#include "hmadem/motion/time_step.hpp"
+#include "hmadem/motion/density_scaling.hpp"
 #include "hmadem/protocol/compaction_measures.hpp"
 
 namespace hmadem::protocol {
 
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm, VoidsRatios ratios) {
-  nlohmann::json j;
-  j["shape"] = mold.shape == MoldShape::Cylinder ? "cylinder" : "box";
-  if (mold.shape == MoldShape::Cylinder) {
-    j["diameter_mm"] = mold.diameter_mm;
-  } else {
-    j["length_mm"] = mold.length_mm;
-    j["width_mm"] = mold.width_mm;
-  }
-  j["bottom_mm"] = 0.0;
-  j["height_mm"] = height_mm;
-  j["fine_to_coarse"] = ratios.fineToCoarse;
-  j["binder_to_coarse"] = ratios.binderToCoarse;
-  return j;
+nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+                            const mix::VolumeRatios& ratios) {
+  io::SpecimenRecord s;
+  s.shape = mold.shape == MoldShape::Cylinder ? analysis::SpecimenShape::cylinder
+                                              : analysis::SpecimenShape::box;
+  s.diameter_mm = mold.diameter_mm;
+  s.length_mm = mold.length_mm;
+  s.width_mm = mold.width_mm;
+  s.height_mm = height_mm;
+  s.ratios = ratios;
+  return io::specimenJson(s);
 }
 
 nlohmann::json settleJson(const SettleResult& s) {
@@ -60,8 +57,7 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   json["threads"] = omp_get_max_threads();
   json["seed"] = definition.seed;
   json["inertial_mass_scale"] = scene.inertialMassScale;
-  const VoidsRatios ratios{definition.mix.fineToCoarse, definition.mix.binderToCoarse};
-  json["specimen"] = specimenJson(definition.mold, end.height_mm, ratios);
+  json["specimen"] = specimenJson(definition.mold, end.height_mm, definition.mix.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
   json["film"] = filmJson(definition.film);
@@ -85,12 +81,13 @@ std::string overlapKey(const SceneDefinition& definition) {
   return "[contact.film] (the mastic film that stops the creep), or contact.burgers.eta1_MPa_s";
 }
 
-RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan compaction) {
+io::RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle,
+                    io::StagePlan compaction) {
   const Scene& scene = sim.scene();
-  RunPlan plan;
+  io::RunPlan plan;
   plan.particles = static_cast<std::int64_t>(scene.particles.size());
-  // The settle stage steps √S longer (settle_stage.cpp, HeavierParticles).
-  const double dt = scene.dt * std::sqrt(settle.massScale);
+  // The settle stage's heavier particles step √S longer.
+  const double dt = heavierParticles({scene.inertialMassScale, 1.0, scene.dt}, settle.massScale).dt;
   plan.stages.push_back(
       {"settle", std::ceil(settle.maxTime_s / dt), true,
        fmt::format("settle.max_time_s {:g} s / dt {:.3g} s", settle.maxTime_s, dt)});
@@ -98,21 +95,11 @@ RunPlan runPlan(const Simulation& sim, const SettleDefinition& settle, StagePlan
   return plan;
 }
 
-double compactionTimeStep(Simulation& sim, const SceneDefinition& definition, double massScale) {
-  if (definition.engine.timeStep_s > 0.0) return definition.engine.timeStep_s;
-  Scene& scene = sim.scene();
-  const double before = scene.inertialMassScale;
-  scene.inertialMassScale = massScale;
-  const double dt = criticalTimeStep(scene, definition.engine.timeStepSafety);
-  scene.inertialMassScale = before;
-  return dt;
-}
-
-int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
+int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& options, int code) {
   const io::RunWarnings& warnings = output.warnings();
   summary["warnings"] = warnings.toJson();
   summary["strict"] = options.strict;
-  io::writeJsonFile(output.dir().file("summary.json"), summary);
+  io::writeJsonFile(output.dir().file(io::kSummaryJson), summary);
   output.finishWarnings();
   if (options.strict && warnings.count() > 0 && code == 0) {
     output.log().print("--strict: {} warning(s), exit code 1", warnings.count());
@@ -123,47 +110,16 @@ int finishRun(RunOutput& output, nlohmann::json& summary, const RunOptions& opti
   return code;
 }
 
-namespace {
-std::string settleFolder(const std::string& outputDir) {
-  return (std::filesystem::path(outputDir) / "settle").string();
-}
-}  // namespace
-
-CompactionOutputs::CompactionOutputs(const RunOptions& options,
-                                     std::vector<std::string> curveColumns,
-                                     const std::string& protocol, const SceneDefinition& definition)
-    : output(options.outputDir, options.force, std::move(curveColumns)),
-      settle(settleFolder(options.outputDir), options.force, {}, output.sharedWarnings()) {
-  output.log().print("hmadem run {} (protocol {}, seed {}, {})", options.scenarioFile, protocol,
-                     definition.seed, threadCount(omp_get_max_threads()));
-  output.log().print("{}", filmLogLine(definition.film));
-}
-
-void useMix(RunOutput& output, const SceneDefinition& definition) {
-  output.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
+void useMix(io::RunOutput& output, const SceneDefinition& definition) {
+  output.setDensityCheck(definition.mix.ratios.fine_to_coarse,
+                         definition.mix.ratios.binder_to_coarse, overlapKey(definition));
   for (const std::string& note : definition.mix.notes) {
     output.log().print("mix: note: {}", note);
     output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));
   }
 }
 
-void CompactionOutputs::useMix(const SceneDefinition& definition) {
-  protocol::useMix(output, definition);
-  settle.setDensityCheck(definition.mix.fineToCoarse, definition.mix.binderToCoarse,
-                         overlapKey(definition));
-}
-
-void CompactionOutputs::announcePlan(const RunPlan& plan) {
-  output.log().line(describePlan(plan));
-  settle.announcePlan(plan);
-  // The compaction's own rate, once measured, re-estimates what is left.
-  RunPlan rest = plan;
-  rest.stages.erase(rest.stages.begin());
-  output.expectSteps(rest);
-}
-
-int reportInstability(const InstabilityError& error, RunOutput& output,
+int reportInstability(const InstabilityError& error, io::RunOutput& output,
                       nlohmann::json& summaryExtra) {
   output.log().print("error: run unstable: {}", error.what());
   fmt::print(stderr, "hmadem: run unstable: {}\n", error.what());
