@@ -15,10 +15,13 @@
 #include "hmadem/core/version.hpp"
 #include "hmadem/io/csv_reader.hpp"
 #include "hmadem/io/lab_curve.hpp"
+#include "hmadem/io/mix_report.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
+#include "hmadem/io/voids_report.hpp"
+#include "hmadem/mix/mix_file.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
 #include "hmadem/report/folder_report.hpp"
-#include "hmadem/study/run_folder.hpp"
 
 namespace py = pybind11;
 
@@ -56,7 +59,7 @@ int runScenario(const std::string& scenario, const std::string& out,
 
 py::list snapshotIndex(const std::string& path) {
   py::list rows;
-  for (const auto& e : hmadem::study::readSnapshotIndex(path)) {
+  for (const auto& e : hmadem::io::readSnapshotIndex(path)) {
     py::dict row;
     row["index"] = e.index;
     row["cycle"] = e.cycle;
@@ -72,6 +75,23 @@ void writeFolderReport(const std::string& dir, const std::string& out, const std
   std::optional<hmadem::io::LabCurve> curve;
   if (!lab.empty()) curve = hmadem::io::readLabCurve(lab);
   hmadem::report::writeReport(out, hmadem::report::folderReportHtml(dir, curve), force);
+}
+
+// `hmadem mix FILE --json`'s object, as JSON text.
+std::string mixReportText(const std::string& path) {
+  return hmadem::io::mixReport(hmadem::mix::readMixFile(path), path).dump();
+}
+
+// `hmadem voids RUN_DIR [--snapshot K] --layers L --regions R [--force]`: writes voids.json, .csv,
+// .svg where the command does and returns voids.json's path.
+std::string writeRunVoids(const std::string& runDir, int snapshot, int layers, int regions,
+                          bool force) {
+  hmadem::analysis::AirVoidParameters parameters;
+  parameters.layers = layers;
+  parameters.regions = regions;
+  const auto result =
+      hmadem::io::writeVoidsReport(hmadem::io::voidsInputOf(runDir, snapshot), parameters, force);
+  return result.files.at(0);
 }
 
 }  // namespace
@@ -100,6 +120,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_snapshot_index", &snapshotIndex, py::arg("path"));
   m.def("run_scenario", &runScenario, py::arg("scenario"), py::arg("out"), py::arg("overrides"),
         py::arg("threads"), py::arg("force"), py::arg("strict"));
+  m.def("mix_report_text", &mixReportText, py::arg("path"));
+  m.def("write_run_voids", &writeRunVoids, py::arg("run_dir"), py::arg("snapshot"),
+        py::arg("layers"), py::arg("regions"), py::arg("force"));
   m.def("write_report", &writeFolderReport, py::arg("dir"), py::arg("out"), py::arg("lab"),
         py::arg("force"));
 }

@@ -20,7 +20,7 @@ import numpy as np
 from . import _core
 from ._core import InputError
 
-__all__ = ["InputError", "RunFailed", "Run", "Specimen", "run", "open_run"]
+__all__ = ["InputError", "RunFailed", "Run", "Specimen", "run", "open_run", "mix", "voids"]
 __version__ = _core.version
 commit = _core.commit
 
@@ -103,6 +103,11 @@ class Run:
             return rows
         return self._once("snapshots", load)
 
+    def voids(self, snapshot=None, layers=10, regions=6, force=False):
+        """Air voids in layers and regions, as `hmadem voids RUN_DIR [--snapshot K]`: writes
+        voids.json, voids.csv, voids.svg where the command does and returns voids.json as a dict."""
+        return voids(self.directory, snapshot=snapshot, layers=layers, regions=regions, force=force)
+
     def report(self, out=None, lab=None, force=False):
         """Writes the HTML page of `hmadem report` (default: report.html in the run folder) and
         returns its path; `lab` is a laboratory curve CSV (gyrations,gmm_pct)."""
@@ -151,3 +156,17 @@ def run(scenario, out, set=None, threads=1, force=False, strict=False):
     if code != 0:
         raise RunFailed(code, result)
     return result
+
+
+def mix(path):
+    """The report of `hmadem mix PATH --json` as a dict: gradation, sieve bands, Bailey ratios,
+    volumetrics (eq. 4-1), the M 323 criteria and the cut-off study."""
+    return json.loads(_core.mix_report_text(os.fspath(path)))
+
+
+def voids(run_dir, snapshot=None, layers=10, regions=6, force=False):
+    """`hmadem voids RUN_DIR [--snapshot K] [--layers L] [--regions R] [--force]`: returns the
+    voids.json it writes, as a dict."""
+    path = _core.write_run_voids(os.fspath(run_dir), -1 if snapshot is None else int(snapshot),
+                                 int(layers), int(regions), bool(force))
+    return json.loads(_core.read_json_text(path))

@@ -142,3 +142,31 @@ def test_set_values_become_toml():
     assert hmadem._toml_value([1, 2.5]) == "[1, 2.5]"
     with pytest.raises(hmadem.InputError):
         hmadem._toml_value({"a": 1})
+
+
+def test_mix_is_the_mix_commands_json():
+    path = os.path.join(SOURCE, "examples/mixes/superpave-19.toml")
+    cli = subprocess.run([BINARY, "mix", path, "--json"], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    assert hmadem.mix(path) == json.loads(cli.stdout)
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.mix(os.path.join(SOURCE, "no-such-mix.toml"))
+    assert caught.value.file.endswith("no-such-mix.toml")
+
+
+def test_voids_is_the_voids_commands(python_run, tmp_path):
+    import shutil
+    copy = tmp_path / "copy"
+    shutil.copytree(python_run.directory, copy)
+    from_python = hmadem.voids(python_run.directory, layers=5, regions=3)
+    cli = subprocess.run([BINARY, "voids", str(copy), "--layers", "5", "--regions", "3"],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    with open(copy / "voids.json") as f:
+        from_cli = json.load(f)
+    for key in ["air_voids_pct", "vertical_pct", "lateral_pct", "hi_vertical", "hi_lateral", "layers"]:
+        assert from_python[key] == from_cli[key], key
+    assert len(from_python["vertical_pct"]) == 5
+    with pytest.raises(hmadem.InputError):
+        python_run.voids(layers=5, regions=3)  # voids.json is there: --force needed
+    assert python_run.voids(layers=5, regions=3, force=True)["layers"] == 5

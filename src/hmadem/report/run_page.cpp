@@ -8,12 +8,12 @@
 #include "hmadem/analysis/compaction_misfit.hpp"
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/csv_reader.hpp"
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/report/curve_charts.hpp"
 #include "hmadem/report/json_text.hpp"
 #include "hmadem/report/specimen_sections.hpp"
 #include "hmadem/report/voids_sections.hpp"
-#include "hmadem/study/run_folder.hpp"
 
 namespace hmadem::report {
 namespace {
@@ -186,8 +186,8 @@ void addSpecimenPictures(HtmlPage& page, const fs::path& dir) {
   if (!fs::exists(dir / "specimen.csv")) return;
   page.heading("The specimen");
   try {
-    const study::RunFolderSpecimen run = study::readRunFolder(dir.string());
-    const auto particles = study::readSpecimenCsv(run.specimenCsv);
+    const io::RunFolderSpecimen run = io::readRunFolder(dir.string());
+    const auto particles = io::readSpecimenCsv(run.specimenCsv);
     page.figure(sectionSvg(particles, run.bounds, SectionPlane::vertical),
                 "Spheres cut by the vertical plane through the axis, coloured by radius.");
     page.figure(sectionSvg(particles, run.bounds, SectionPlane::horizontal),
