@@ -1,32 +1,93 @@
-# One static library per group of modules (DESIGN.md layout). Sources are globbed so that a new
-# file in a module directory joins its library without editing this file.
-function(hmadem_library name)
-  cmake_parse_arguments(L "" "" "DIRS;DEPENDS" ${ARGN})
-  set(srcs)
-  foreach(dir IN LISTS L_DIRS)
-    file(GLOB dir_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/${dir}/*.cpp)
-    list(APPEND srcs ${dir_srcs})
+# One static library per folder of src/hmadem (DESIGN.md layout), each linking only the folders
+# it builds on. Sources are globbed so that a new file in a folder joins its library without
+# editing this file. The folders a library names here, and the folders those build on, are the
+# only ones its files may #include: cmake/check_layering.cmake checks that on every build (target
+# hmadem_layering) and as the test layering.includes, because a static library by itself does not
+# fail on an include of a header it does not link.
+set(HMADEM_FOLDERS)
+function(hmadem_library folder)
+  cmake_parse_arguments(L "" "" "USES;DEPENDS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/${folder}/*.cpp)
+  set(uses)
+  foreach(used IN LISTS L_USES)
+    list(APPEND uses hmadem_${used})
   endforeach()
   if(srcs)
-    add_library(hmadem_${name} STATIC ${srcs})
-    target_link_libraries(hmadem_${name} PUBLIC hmadem_options ${L_DEPENDS})
+    add_library(hmadem_${folder} STATIC ${srcs})
+    target_link_libraries(hmadem_${folder} PUBLIC hmadem_options ${uses} ${L_DEPENDS})
+    add_dependencies(hmadem_${folder} hmadem_layering)
   else()
-    add_library(hmadem_${name} INTERFACE)
-    target_link_libraries(hmadem_${name} INTERFACE hmadem_options ${L_DEPENDS})
+    add_library(hmadem_${folder} INTERFACE)
+    target_link_libraries(hmadem_${folder} INTERFACE hmadem_options ${uses} ${L_DEPENDS})
   endif()
+  set(HMADEM_USES_${folder} ${L_USES} PARENT_SCOPE)
+  set(HMADEM_FOLDERS ${HMADEM_FOLDERS} ${folder} PARENT_SCOPE)
 endfunction()
 
-# Pure libraries (no engine): they only share core/ headers such as error.hpp.
-hmadem_library(rheology DIRS rheology DEPENDS Ceres::ceres)
-hmadem_library(mix DIRS mix DEPENDS tomlplusplus::tomlplusplus)
-hmadem_library(analysis DIRS analysis DEPENDS Boost::headers)
-# The DEM engine: scene, walls, broad phase, contact laws, integration, wall drivers.
-hmadem_library(engine DIRS core engine geometry neighbor contact motion control DEPENDS hmadem_rheology)
-# Files: scenario reader, CSV/JSON/VTK writers, checkpoints, progress.
-hmadem_library(io DIRS io DEPENDS hmadem_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-# Protocols and studies tie everything together.
-hmadem_library(protocol DIRS protocol study
-               DEPENDS hmadem_engine hmadem_io hmadem_mix hmadem_analysis hmadem_rheology)
+add_custom_target(hmadem_layering DEPENDS ${PROJECT_BINARY_DIR}/layering.stamp)
+
+# The ground floor: vectors and quaternions, units, errors, parallel helpers, particles, bodies.
+hmadem_library(core)
+# Pure libraries (no engine): they use core only.
+hmadem_library(rheology USES core DEPENDS Ceres::ceres)
+hmadem_library(mix USES core DEPENDS tomlplusplus::tomlplusplus)
+hmadem_library(analysis USES core DEPENDS Boost::headers)
+# The engine's folders, bottom up: walls; broad phase; contact laws; integration and the time
+# step (which reads the laws' stiffness).
+hmadem_library(geometry USES core)
+hmadem_library(neighbor USES core)
+hmadem_library(contact USES geometry neighbor rheology)
+hmadem_library(motion USES contact)
+# The Scene and Simulation::step, the DEM cycle, above the folders it runs.
+hmadem_library(engine USES contact motion neighbor geometry)
+# Wall drivers: plug-ins the engine calls through Simulation::WallDriver (a function of a Scene).
+hmadem_library(control USES engine)
+# Files: scenario reader, CSV/JSON/VTK writers, progress.
+hmadem_library(io USES geometry rheology DEPENDS tomlplusplus::tomlplusplus
+               nlohmann_json::nlohmann_json)
+# Protocols tie the engine, the drivers, the files and the mix together.
+hmadem_library(protocol USES control engine io mix analysis rheology)
+# Studies run the hmadem program per specimen and gather the run folders.
+hmadem_library(study USES io analysis)
+
+# Includes against the layering allowed for now, as "<file under src/hmadem> <included path>":
+# criticalTimeStep still takes the whole Scene; issue 14 gives it the particles and the laws.
+set(HMADEM_LAYERING_EXCEPTIONS "motion/time_step.hpp hmadem/engine/scene.hpp")
+
+# The layering file: one line per folder, the folder then every folder it may include.
+set(layering_lines)
+foreach(folder IN LISTS HMADEM_FOLDERS)
+  set(allowed)
+  set(todo ${HMADEM_USES_${folder}})
+  while(todo)
+    list(POP_FRONT todo used)
+    if(NOT used IN_LIST allowed)
+      list(APPEND allowed ${used})
+      list(APPEND todo ${HMADEM_USES_${used}})
+    endif()
+  endwhile()
+  list(SORT allowed)
+  list(JOIN allowed " " allowed_text)
+  string(APPEND layering_lines "${folder}: ${allowed_text}\n")
+endforeach()
+foreach(exception IN LISTS HMADEM_LAYERING_EXCEPTIONS)
+  string(APPEND layering_lines "except: ${exception}\n")
+endforeach()
+set(HMADEM_LAYERING_FILE ${PROJECT_BINARY_DIR}/layering.txt CACHE INTERNAL "")
+file(WRITE ${HMADEM_LAYERING_FILE}.in "${layering_lines}")
+configure_file(${HMADEM_LAYERING_FILE}.in ${HMADEM_LAYERING_FILE} COPYONLY)
+
+file(GLOB_RECURSE layered_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/*.hpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/*.cpp)
+set(layering_command ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/hmadem
+    -DLAYERING_FILE=${HMADEM_LAYERING_FILE} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set(HMADEM_LAYERING_COMMAND ${layering_command} CACHE INTERNAL "")
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/layering.stamp
+                   COMMAND ${layering_command}
+                   COMMAND ${CMAKE_COMMAND} -E touch ${PROJECT_BINARY_DIR}/layering.stamp
+                   DEPENDS ${layered_files} ${HMADEM_LAYERING_FILE}
+                           ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+                   COMMENT "Checking that each src/hmadem folder includes only the folders below it")
 
 # Studies across machines (`mpirun hmadem study`) when Open MPI is installed (libopenmpi-dev);
 # without it a study runs on one machine.
@@ -34,6 +95,6 @@ hmadem_library(protocol DIRS protocol study
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  target_link_libraries(hmadem_protocol PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(hmadem_protocol PUBLIC HMADEM_HAVE_MPI=1)
+  target_link_libraries(hmadem_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hmadem_study PUBLIC HMADEM_HAVE_MPI=1)
 endif()

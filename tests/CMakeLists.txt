@@ -10,9 +10,27 @@ if(vtk_missing AND EXISTS /usr/bin/python3)
   set(hmadem_python /usr/bin/python3)
 endif()
 
-# Every tests/{unit,physics,integration}/test_<module>_*.cpp is one GoogleTest executable. The
-# <module> word picks the library it links, so a test builds only what it exercises.
-set(engine_modules core engine geometry neighbor contact motion control)
+# Every tests/{unit,physics,integration}/test_<module>_*.cpp is one GoogleTest executable. It
+# links the library of its <module> (hmadem_<module>, one per src/hmadem folder) and those of the
+# folders it includes besides, directly or through a header of its own folder or tests/support
+# (a physics test of contact/ drives a Simulation of engine/ through support/scene_builders.hpp),
+# so a test builds only what it exercises.
+function(hmadem_test_folders src out)
+  file(STRINGS ${src} includes REGEX "^#include \"")
+  set(folders)
+  get_filename_component(dir ${src} DIRECTORY)
+  foreach(include IN LISTS includes)
+    if(include MATCHES "^#include \"hmadem/([a-z_]+)/")
+      list(APPEND folders ${CMAKE_MATCH_1})
+    elseif(include MATCHES "^#include \"([^\"]+\\.hpp)\"" AND EXISTS ${dir}/${CMAKE_MATCH_1})
+      hmadem_test_folders(${dir}/${CMAKE_MATCH_1} more)
+      list(APPEND folders ${more})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES folders)
+  set(${out} ${folders} PARENT_SCOPE)
+endfunction()
+
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.cpp)
 foreach(src IN LISTS test_srcs)
@@ -20,13 +38,15 @@ foreach(src IN LISTS test_srcs)
   get_filename_component(kind_dir ${src} DIRECTORY)
   get_filename_component(kind ${kind_dir} NAME)
   string(REGEX REPLACE "^test_([a-z]+).*" "\\1" module ${name})
-  if(module IN_LIST engine_modules)
-    set(lib hmadem_engine)
-  elseif(module MATCHES "^(rheology|mix|analysis|io)$")
-    set(lib hmadem_${module})
-  else()
-    set(lib hmadem_protocol)
+  if(NOT TARGET hmadem_${module})
+    message(FATAL_ERROR "${src}: test_<module>_*.cpp names no src/hmadem folder (${module})")
   endif()
+  hmadem_test_folders(${src} included)
+  set(lib hmadem_${module})
+  foreach(folder IN LISTS included)
+    list(APPEND lib hmadem_${folder})
+  endforeach()
+  list(REMOVE_DUPLICATES lib)
   set(target ${kind}_${name})
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
@@ -68,6 +88,16 @@ if(TARGET unit_test_io_vtk)
            COMMAND ${vtk_python} ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_io_vtk_readback.py ${vtk_sample_dir})
   set_tests_properties(io.vtk_readback PROPERTIES FIXTURES_REQUIRED vtk_sample)
 endif()
+
+# The include layering of src/hmadem (src/CMakeLists.txt, cmake/check_layering.cmake), which the
+# build also checks; and the check itself, on a tree that breaks it on purpose.
+add_test(NAME layering.includes COMMAND ${HMADEM_LAYERING_COMMAND})
+add_test(NAME layering.catches_wrong_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/support/layering/hmadem
+                 -DLAYERING_FILE=${CMAKE_CURRENT_SOURCE_DIR}/support/layering/layering.txt
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering.catches_wrong_include PROPERTIES PASS_REGULAR_EXPRESSION
+  "include layering: 2 error.*\"\\.\\./engine/scene\\.hpp\" is not of the form.*core/particles\\.hpp: includes hmadem/engine/scene\\.hpp, but core/ may include only core")
 
 # Fuzz harnesses of the readers, replayed over their seed and regression corpus (tests/fuzz).
 add_subdirectory(fuzz)

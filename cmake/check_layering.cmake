@@ -1,0 +1,82 @@
+# Checks the include layering of src/hmadem (cmake -P; see src/CMakeLists.txt).
+#   -DSOURCE_DIR=<src/hmadem>  -DLAYERING_FILE=<lines "folder: folders it may include">
+# The layering file may also hold lines "except: <folder/file> <included path>", includes allowed
+# against the layering for now. Fails (a fatal error listing every offending line) when
+#  - a file of folder F includes "hmadem/G/..." and G is neither F nor a folder F may include;
+#  - a quoted include is not of the form "hmadem/<folder>/<file>" (a relative path such as
+#    "../core/x.hpp" would pass round the check);
+#  - a folder under SOURCE_DIR has no line in the layering file (no library of its own);
+# An exception that no longer matches any include is reported as a warning (remove it).
+cmake_minimum_required(VERSION 3.25)
+if(NOT SOURCE_DIR OR NOT LAYERING_FILE)
+  message(FATAL_ERROR "check_layering.cmake needs -DSOURCE_DIR=... and -DLAYERING_FILE=...")
+endif()
+get_filename_component(SOURCE_DIR ${SOURCE_DIR} ABSOLUTE)
+
+file(STRINGS ${LAYERING_FILE} lines)
+set(folders)
+set(exceptions)
+foreach(line IN LISTS lines)
+  if(line MATCHES "^except: ([^ ]+) ([^ ]+)$")
+    list(APPEND exceptions "${CMAKE_MATCH_1}|${CMAKE_MATCH_2}")
+  elseif(line MATCHES "^([a-z_]+):(.*)$")
+    set(folder ${CMAKE_MATCH_1})
+    string(STRIP "${CMAKE_MATCH_2}" allowed)
+    string(REPLACE " " ";" allowed "${allowed}")
+    list(APPEND folders ${folder})
+    set(allowed_${folder} ${folder} ${allowed})
+  elseif(NOT line STREQUAL "")
+    message(FATAL_ERROR "${LAYERING_FILE}: unreadable line '${line}'")
+  endif()
+endforeach()
+
+set(errors)
+set(used_exceptions)
+file(GLOB entries RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/*)
+foreach(entry IN LISTS entries)
+  if(IS_DIRECTORY ${SOURCE_DIR}/${entry} AND NOT entry IN_LIST folders)
+    list(APPEND errors "folder ${entry}/ has no library (add hmadem_library(${entry} ...) to src/CMakeLists.txt)")
+  endif()
+endforeach()
+
+file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/*.hpp ${SOURCE_DIR}/*.cpp)
+list(SORT files)
+foreach(file IN LISTS files)
+  string(REGEX MATCH "^[^/]+" folder "${file}")
+  if(NOT folder IN_LIST folders)
+    continue()  # reported above
+  endif()
+  file(STRINGS ${SOURCE_DIR}/${file} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(include IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*$" "\\1" path "${include}")
+    if(NOT path MATCHES "^hmadem/([a-z_]+)/[^/]+$")
+      list(APPEND errors "${file}: #include \"${path}\" is not of the form \"hmadem/<folder>/<file>\"")
+      continue()
+    endif()
+    set(target ${CMAKE_MATCH_1})
+    if(target IN_LIST allowed_${folder})
+      continue()
+    endif()
+    if("${file}|${path}" IN_LIST exceptions)
+      list(APPEND used_exceptions "${file}|${path}")
+      continue()
+    endif()
+    list(JOIN allowed_${folder} ", " allowed_text)
+    list(APPEND errors "${file}: includes ${path}, but ${folder}/ may include only ${allowed_text}")
+  endforeach()
+endforeach()
+
+foreach(exception IN LISTS exceptions)
+  if(NOT exception IN_LIST used_exceptions)
+    string(REPLACE "|" " " exception_text "${exception}")
+    message(WARNING "include layering: exception '${exception_text}' matches no include: remove it")
+  endif()
+endforeach()
+
+if(errors)
+  list(LENGTH errors count)
+  list(JOIN errors "\n  " text)
+  message(FATAL_ERROR "include layering: ${count} error(s)\n  ${text}")
+endif()
+list(LENGTH files file_count)
+message(STATUS "include layering: ${file_count} files of ${SOURCE_DIR} include only the folders below them")

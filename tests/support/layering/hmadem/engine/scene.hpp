@@ -1,0 +1,3 @@
+#pragma once
+// Right: engine/ builds on core/.
+#include "hmadem/core/particles.hpp"
