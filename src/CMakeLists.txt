@@ -42,8 +42,9 @@ hmadem_library(motion USES contact)
 hmadem_library(engine USES contact motion neighbor geometry)
 # Wall drivers: plug-ins the engine calls through Simulation::WallDriver (a function of a Scene).
 hmadem_library(control USES engine)
-# Files: scenario reader, CSV/JSON/VTK writers, progress.
-hmadem_library(io USES geometry rheology DEPENDS tomlplusplus::tomlplusplus
+# Files: scenario reader, CSV/JSON/VTK writers, progress, the run folder (RunOutput records a
+# Simulation).
+hmadem_library(io USES engine rheology DEPENDS tomlplusplus::tomlplusplus
                nlohmann_json::nlohmann_json)
 # Protocols tie the engine, the drivers, the files and the mix together.
 hmadem_library(protocol USES control engine io mix analysis rheology)
