@@ -32,10 +32,10 @@ hmadem_library(core)
 hmadem_library(rheology USES core DEPENDS Ceres::ceres)
 hmadem_library(mix USES core DEPENDS tomlplusplus::tomlplusplus)
 hmadem_library(analysis USES core DEPENDS Boost::headers)
-# The engine's folders, bottom up: walls; broad phase; contact laws; integration and the time
-# step (which reads the laws' stiffness).
+# The engine's folders, bottom up: walls; broad phase (pairs and wall candidates); contact laws;
+# integration and the time step (which reads the laws' stiffness).
 hmadem_library(geometry USES core)
-hmadem_library(neighbor USES core)
+hmadem_library(neighbor USES geometry)
 hmadem_library(contact USES geometry neighbor rheology)
 hmadem_library(motion USES contact)
 # The Scene and Simulation::step, the DEM cycle, above the folders it runs.

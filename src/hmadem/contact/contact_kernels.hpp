@@ -28,8 +28,4 @@ void gatherContactForces(const PairContacts& pairs, const WallContacts& walls,
 // Each wall receives the reaction of its contacts (serial, in candidate order: deterministic).
 void accumulateWallLoads(const WallContacts& contacts, std::vector<Wall>& walls);
 
-// Candidates of particle–wall contact: every (particle, wall) closer than the skin.
-std::vector<WallCandidate> findWallCandidates(const Particles& particles,
-                                              const std::vector<Wall>& walls, double skin);
-
 }  // namespace hmadem

@@ -8,17 +8,9 @@
 #include <vector>
 
 #include "hmadem/contact/contact_geometry.hpp"
+#include "hmadem/neighbor/wall_candidates.hpp"
 
 namespace hmadem {
-
-struct WallCandidate {
-  std::uint32_t particle;
-  std::uint32_t wall;
-  friend bool operator<(const WallCandidate& a, const WallCandidate& b) {
-    return a.particle != b.particle ? a.particle < b.particle : a.wall < b.wall;
-  }
-  friend bool operator==(const WallCandidate& a, const WallCandidate& b) = default;
-};
 
 // One touching feature of a wall. 160 bytes.
 struct WallSlot {

@@ -8,6 +8,7 @@
 #include "hmadem/core/error.hpp"
 #include "hmadem/motion/clump_integrator.hpp"
 #include "hmadem/motion/leapfrog.hpp"
+#include "hmadem/neighbor/wall_candidates.hpp"
 
 namespace hmadem {
 
