@@ -28,10 +28,10 @@ add_custom_target(hmadem_layering DEPENDS ${PROJECT_BINARY_DIR}/layering.stamp)
 
 # The ground floor: vectors and quaternions, units, errors, parallel helpers, particles, bodies.
 hmadem_library(core)
-# Pure libraries (no engine): they use core only.
+# Pure libraries (no engine): they use core (and analysis the mix ratios of mix/) only.
 hmadem_library(rheology USES core DEPENDS Ceres::ceres)
 hmadem_library(mix USES core DEPENDS tomlplusplus::tomlplusplus)
-hmadem_library(analysis USES core DEPENDS Boost::headers)
+hmadem_library(analysis USES mix DEPENDS Boost::headers)
 # The engine's folders, bottom up: walls; broad phase (pairs and wall candidates); contact laws;
 # integration and the time step (which reads the laws' stiffness).
 hmadem_library(geometry USES core)
@@ -44,16 +44,16 @@ hmadem_library(engine USES contact motion neighbor geometry)
 hmadem_library(control USES engine)
 # Files: scenario reader, CSV/JSON/VTK writers, progress, the run folder (RunOutput records a
 # Simulation).
-hmadem_library(io USES engine rheology DEPENDS tomlplusplus::tomlplusplus
+hmadem_library(io USES engine rheology mix analysis DEPENDS tomlplusplus::tomlplusplus
                nlohmann_json::nlohmann_json)
 # Protocols tie the engine, the drivers, the files and the mix together.
 hmadem_library(protocol USES control engine io mix analysis rheology)
 # Studies run the hmadem program per specimen and gather the run folders.
 hmadem_library(study USES io analysis)
 
-# Includes against the layering allowed for now, as "<file under src/hmadem> <included path>":
-# criticalTimeStep still takes the whole Scene; issue 14 gives it the particles and the laws.
-set(HMADEM_LAYERING_EXCEPTIONS "motion/time_step.hpp hmadem/engine/scene.hpp")
+# Includes against the layering allowed for now, as "<file under src/hmadem> <included path>"
+# (none: the time step takes the particles and the laws since issue 14, not the Scene).
+set(HMADEM_LAYERING_EXCEPTIONS)
 
 # The layering file: one line per folder, the folder then every folder it may include.
 set(layering_lines)

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 
+#include "hmadem/io/run_folder.hpp"
 #include "hmadem/io/specimen_writer.hpp"
 #include "hmadem/io/vtk_writer.hpp"
+#include "hmadem/mix/volumetrics.hpp"
 
 namespace hmadem::io {
 namespace {
@@ -27,8 +29,8 @@ RunOutput::RunOutput(const std::string& directory, bool force,
                      std::vector<std::string> extraColumns,
                      std::shared_ptr<io::RunWarnings> warnings)
     : dir_(io::OutputDir::create(directory, force)),
-      log_(dir_.file("log.txt"), false),
-      curve_(dir_.file("curve.csv"), allColumns(std::move(extraColumns))),
+      log_(dir_.file(kLogTxt), false),
+      curve_(dir_.file(kCurveCsv), allColumns(std::move(extraColumns))),
       snapshots_(dir_.snapshots()),
       warnings_(warnings ? std::move(warnings) : std::make_shared<io::RunWarnings>()) {
   // Console lines scroll above the progress line instead of tearing it.
@@ -55,7 +57,8 @@ void RunOutput::checkDensity(double airVoids_pct, double cycle, std::string_view
   if (!(airVoids_pct < 0.0)) return;
   // Eq. 4-1: V_v = 1 − V_CA·(1 + V_FA/V_CA + V_be/V_CA), so the spheres' own solid fraction is
   // V_CA = (1 − V_v) / (1 + ratios). Equal spheres fill at most 0.74 without overlapping.
-  const double coarse = (1.0 - airVoids_pct / 100.0) / (1.0 + fineToCoarse_ + binderToCoarse_);
+  const double coarse =
+      mix::coarseFractionAt(airVoids_pct / 100.0, {fineToCoarse_, binderToCoarse_});
   constexpr double kDensestSpherePacking = 0.7405;
   const bool overlap = coarse > kDensestSpherePacking;
   const std::string why =
@@ -145,7 +148,7 @@ int RunOutput::snapshot(const Scene& scene, double cycle, double height_mm) {
 }
 
 void RunOutput::writeSpecimen(const Scene& scene) {
-  io::writeSpecimenCsv(dir_.file("specimen.csv"), viewOf(scene));
+  io::writeSpecimenCsv(dir_.file(kSpecimenCsv), viewOf(scene));
 }
 
 }  // namespace hmadem::io

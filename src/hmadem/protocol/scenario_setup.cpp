@@ -114,8 +114,7 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
   target.length_m = mold.length_mm * units::mm;
   target.width_m = mold.width_mm * units::mm;
   const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
-  const mix::VolumeRatios volume = mix::volumeRatios(mixFile.design);
-  ratios = {volume.fineToCoarse, volume.binderToCoarse, resolved.string(), mixFile.notes,
+  ratios = {mix::volumeRatios(mixFile.design), resolved.string(), mixFile.notes,
             mix::binderFilmThickness_um(mixFile.design)};
 
   ParticleDefinition p;
@@ -199,8 +198,8 @@ void readContactLaws(io::ScenarioReader& reader, ContactModel& particleLaw, Cont
 
 EngineSettings readEngine(io::ScenarioReader& reader) {
   EngineSettings e;
-  e.timeStep_s = reader.number("engine.time_step_s", Range::closed(0.0, 1e-2), 0.0);
-  e.timeStepSafety = reader.number("engine.time_step_safety", Range::openClosed(0.0, 1.0), 0.2);
+  e.timeStep.fixed_s = reader.number("engine.time_step_s", Range::closed(0.0, 1e-2), 0.0);
+  e.timeStep.safety = reader.number("engine.time_step_safety", Range::openClosed(0.0, 1.0), 0.2);
   e.localDamping = reader.number("engine.local_damping", Range::closedOpen(0.0, 1.0), 0.3);
   e.gravity_m_s2 = reader.number("engine.gravity_m_s2", Range::closed(0.0, 1000.0), 9.81);
   e.inertialMassScale = reader.number("engine.inertial_mass_scale", Range::closed(1.0, 1e12), 1.0);
@@ -226,7 +225,8 @@ FilmDefaults filmDefaults(const ParticleDefinition& particles, const MixRatios& 
   std::vector<double> radii(particles.diameters_m.size());
   for (std::size_t p = 0; p < radii.size(); ++p) radii[p] = 0.5 * particles.diameters_m[p];
   const double shell =
-      mix::masticShellThickness_m(radii, mix.fineToCoarse + mix.binderToCoarse) / units::um;
+      mix::masticShellThickness_m(radii, mix.ratios.fine_to_coarse + mix.ratios.binder_to_coarse) /
+      units::um;
   if (shell > 0.0) defaults.shell_um = shell;
   defaults.binderFilm_um = mix.binderFilm_um;
   return defaults;
@@ -281,10 +281,16 @@ Scene buildScene(const SceneDefinition& definition) {
   scene.gravity = Vec3(0.0, 0.0, -definition.engine.gravity_m_s2);
   scene.localDamping = definition.engine.localDamping;
   scene.inertialMassScale = definition.engine.inertialMassScale;
-  scene.dt = definition.engine.timeStep_s > 0.0
-                 ? definition.engine.timeStep_s
-                 : criticalTimeStep(scene, definition.engine.timeStepSafety);
+  scene.dt = timeStepAt(scene, definition.engine, scene.inertialMassScale);
   return scene;
+}
+
+StepLaws stepLaws(const Scene& scene) {
+  return {scene.particleLaw, scene.walls.empty() ? nullptr : &scene.wallLaw};
+}
+
+double timeStepAt(const Scene& scene, const EngineSettings& engine, double massScale) {
+  return chooseTimeStep(engine.timeStep, scene.particles, stepLaws(scene), massScale);
 }
 
 VerletGridSettings neighbourSettings(const EngineSettings& engine) {
