@@ -10,7 +10,15 @@
 #include "hmadem/mix/volumetrics.hpp"
 
 namespace hmadem::io {
+
 namespace {
+
+// Steps since `start`; 0 when the counter is behind it (a stage that began on another scene's
+// clock), where the unsigned difference would wrap to 1.8e19 (a progress line of "8.7e18
+// steps/s" was seen).
+std::uint64_t stepsSince(std::uint64_t now, std::uint64_t start) {
+  return now >= start ? now - start : 0;
+}
 
 std::vector<std::string> allColumns(std::vector<std::string> extra) {
   std::vector<std::string> columns = io::curveColumns();
@@ -121,11 +129,12 @@ void RunOutput::showProgress(const Scene& scene, const char* stage, double fract
   state.air_voids_pct = airVoids_pct;
   state.steps = static_cast<std::int64_t>(scene.step);
   state.steps_per_second =
-      wallSeconds > 0.0 ? static_cast<double>(scene.step - startStep) / wallSeconds : 0.0;
+      wallSeconds > 0.0 ? static_cast<double>(stepsSince(scene.step, startStep)) / wallSeconds
+                        : 0.0;
   progress_.update(state);
   if (plan_.stages.empty() || wallSeconds < kEstimateAfter_s || !(state.steps_per_second > 0.0))
     return;
-  const double done = static_cast<double>(scene.step - startStep);
+  const double done = static_cast<double>(stepsSince(scene.step, startStep));
   const double total = projectedTotal_s(plan_, done, state.steps_per_second, wallSeconds);
   std::string text;
   if (estimatePending_) {
