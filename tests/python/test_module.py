@@ -7,11 +7,15 @@ HMADEM_SOURCE_DIR set."""
 import json
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import hmadem
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from cli_support import write_superpave_mix  # noqa: E402
 
 BINARY = os.environ["HMADEM_BINARY"]
 SOURCE = os.environ["HMADEM_SOURCE_DIR"]
@@ -47,11 +51,7 @@ record_interval_s = 0.05
 @pytest.fixture(scope="module")
 def scenario(tmp_path_factory):
     folder = tmp_path_factory.mktemp("scenario")
-    with open(os.path.join(SOURCE, "examples/mixes/superpave-19.toml")) as f:
-        mix = f.read()
-    mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 9.5")
-    mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 60.0")
-    (folder / "mix.toml").write_text(mix)
+    write_superpave_mix(SOURCE, str(folder / "mix.toml"))
     (folder / "sgc.toml").write_text(SCENARIO)
     return folder / "sgc.toml"
 

@@ -34,6 +34,22 @@ def run_command(*args, env=None, timeout=600):
     return subprocess.run([*args], capture_output=True, text=True, timeout=timeout, env=env)
 
 
+def write_superpave_mix(source, path="mix.toml", cutoff_mm=9.5, diameter_mm=100.0, height_mm=60.0):
+    """examples/mixes/superpave-19.toml cut at `cutoff_mm`, its specimen `diameter_mm` x
+    `height_mm`, written to `path`: the small gyratory specimens of the command-line and Python
+    tests (a 9.5 mm cut-off in a 100 mm mold is about a hundred particles)."""
+    import os
+    with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
+        mix = f.read()
+    for old, new in [("cutoff_mm = 2.36", f"cutoff_mm = {cutoff_mm}"),
+                     ("diameter_mm = 150.0", f"diameter_mm = {diameter_mm}"),
+                     ("height_mm = 115.0", f"height_mm = {height_mm}")]:
+        if old not in mix:
+            raise ValueError(f"superpave-19.toml has no {old!r}")
+        mix = mix.replace(old, new)
+    return write(path, mix)
+
+
 def write_study_base(source, replacements=()):
     """The chapter 7 study base (examples/study-base-sgc.toml and its ca-0.7 mix) for a study test,
     in the working folder as base.toml and mixes/ca-0.7.toml, with `replacements` (old, new) made

@@ -23,29 +23,6 @@ const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                 "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 constexpr int kMarkers = 3;
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 double transform(Scale scale, double v) {
   return scale == Scale::Log10 ? std::log10(v) : v;
 }
@@ -76,6 +53,30 @@ std::string tickLabel(Scale scale, double t) {
 }
 
 }  // namespace
+
+std::string escapeMarkup(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 SvgChart& SvgChart::clipId(std::string id) {
   clipId_ = std::move(id);
@@ -193,7 +194,7 @@ std::string SvgChart::svg() const {
       width(), height_, width(), height_);
   out +=
       fmt::format("<text x=\"{:.1f}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">{}</text>\n",
-                  kLeft + plotWidth / 2, escape(title_));
+                  kLeft + plotWidth / 2, escapeMarkup(title_));
   // Ticks and grid: decades on a log axis (with minor ticks at 2..9), 1-2-5 steps otherwise.
   const auto ticks = [](Scale scale, double lo, double hi) {
     if (scale == Scale::Linear) return linearTicks(lo, hi);
@@ -221,11 +222,11 @@ std::string SvgChart::svg() const {
       "stroke=\"black\"/>\n",
       kLeft, kTop, plotWidth, plotHeight);
   out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
-                     kLeft + plotWidth / 2, bottom + 42, escape(x_.label));
+                     kLeft + plotWidth / 2, bottom + 42, escapeMarkup(x_.label));
   out += fmt::format(
       "<text x=\"20\" y=\"{0:.1f}\" text-anchor=\"middle\" "
       "transform=\"rotate(-90 20 {0:.1f})\">{1}</text>\n",
-      kTop + plotHeight / 2, escape(y_.label));
+      kTop + plotHeight / 2, escapeMarkup(y_.label));
   // Series, clipped to the plot area.
   out += fmt::format(
       "<clipPath id=\"{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3:.1f}\" "
@@ -274,8 +275,8 @@ std::string SvgChart::svg() const {
           "stroke-width=\"2\"{}/>",
           lx, ly, lx + 20, ly, colour, dash);
     }
-    legend +=
-        fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 26, ly + 4, escape(s.name));
+    legend += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 26, ly + 4,
+                          escapeMarkup(s.name));
   }
   out += "</g>\n" + legend + "</svg>\n";
   return out;

@@ -17,12 +17,17 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace hmadem::io {
 
 enum class Scale { Linear, Log10 };
+
+// `text` with &, <, > and " replaced by their entities: text and attribute values of SVG and
+// HTML (hmadem report's pages) written with double quotes.
+std::string escapeMarkup(std::string_view text);
 
 class SvgChart {
  public:

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "hmadem/io/svg_plot.hpp"
+
 namespace hmadem::report {
 namespace {
 
@@ -27,30 +29,7 @@ pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 0.85em; 
 }  // namespace
 
 std::string escapeHtml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return io::escapeMarkup(text);
 }
 
 HtmlPage::HtmlPage(std::string title) : title_(std::move(title)) {}

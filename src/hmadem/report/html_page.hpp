@@ -18,7 +18,8 @@ namespace hmadem::report {
 inline constexpr std::string_view kGeneratorMeta =
     "<meta name=\"generator\" content=\"hmadem report\">";
 
-// `text` with &, <, >, " and ' replaced by their entities.
+// `text` with &, <, > and " replaced by their entities (io::escapeMarkup); the page quotes
+// its attributes with ".
 std::string escapeHtml(std::string_view text);
 
 class HtmlPage {
