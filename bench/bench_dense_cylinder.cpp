@@ -134,15 +134,21 @@ void DenseCylinderStep(benchmark::State& state) {
   state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
 }
 
+// The inertial mass scale that keeps the packing's fixed dt stable under the scene's laws (as
+// density scaling does for a viscous law's stiff contacts).
+void scaleInertiaForTheStep(Scene& scene) {
+  const double unscaled = criticalTimeStep(scene.particles, {scene.particleLaw, &scene.wallLaw},
+                                           scene.inertialMassScale);
+  scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
+}
+
 void DenseCylinderBurgers(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   Simulation sim = densePacking();
   Scene& scene = sim.scene();
   scene.particleLaw = BurgersLaw(BurgersLawParameters{});
   scene.wallLaw = scene.particleLaw;
-  const double unscaled = criticalTimeStep(scene.particles, {scene.particleLaw, &scene.wallLaw},
-                                           scene.inertialMassScale);
-  scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
+  scaleInertiaForTheStep(scene);
   timeSteps(state, sim);
   state.counters["inertial_mass_scale"] = scene.inertialMassScale;
 }
@@ -166,8 +172,7 @@ void DenseCylinderCoated(benchmark::State& state) {
   scene.particleLaw = CoatedStoneLaw(BurgersLawParameters{}, MasticFilmParameters{12e-6, 2e-6},
                                      StoneCoreParameters{});
   scene.wallLaw = scene.particleLaw;
-  const double unscaled = criticalTimeStep(scene);
-  scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
+  scaleInertiaForTheStep(scene);
   timeSteps(state, sim);
   state.counters["inertial_mass_scale"] = scene.inertialMassScale;
 }
