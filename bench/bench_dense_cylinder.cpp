@@ -142,15 +142,20 @@ void scaleInertiaForTheStep(Scene& scene) {
   scene.inertialMassScale = std::max(1.0, std::pow(scene.dt / unscaled, 2.0));
 }
 
-void DenseCylinderBurgers(benchmark::State& state) {
+// The dense packing stepped with `law` on pairs and walls, its inertia scaled for the step.
+void timeStepsWithLaw(benchmark::State& state, const ContactModel& law) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   Simulation sim = densePacking();
   Scene& scene = sim.scene();
-  scene.particleLaw = BurgersLaw(BurgersLawParameters{});
-  scene.wallLaw = scene.particleLaw;
+  scene.particleLaw = law;
+  scene.wallLaw = law;
   scaleInertiaForTheStep(scene);
   timeSteps(state, sim);
   state.counters["inertial_mass_scale"] = scene.inertialMassScale;
+}
+
+void DenseCylinderBurgers(benchmark::State& state) {
+  timeStepsWithLaw(state, BurgersLaw(BurgersLawParameters{}));
 }
 
 BENCHMARK(DenseCylinderStep)
@@ -166,15 +171,8 @@ BENCHMARK(DenseCylinderStep)
 // DenseCylinderBurgers as 12 µm of film on each stone (2 µm left when the stones bear), the
 // default 1 GPa stone core; its inertial mass scaled, as for Burgers, to keep dt = 2e-5 s stable.
 void DenseCylinderCoated(benchmark::State& state) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-  Simulation sim = densePacking();
-  Scene& scene = sim.scene();
-  scene.particleLaw = CoatedStoneLaw(BurgersLawParameters{}, MasticFilmParameters{12e-6, 2e-6},
-                                     StoneCoreParameters{});
-  scene.wallLaw = scene.particleLaw;
-  scaleInertiaForTheStep(scene);
-  timeSteps(state, sim);
-  state.counters["inertial_mass_scale"] = scene.inertialMassScale;
+  timeStepsWithLaw(state, CoatedStoneLaw(BurgersLawParameters{}, MasticFilmParameters{12e-6, 2e-6},
+                                         StoneCoreParameters{}));
 }
 
 BENCHMARK(DenseCylinderCoated)

@@ -12,37 +12,14 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, run_command, small_sgc_scenario, write, write_superpave_mix  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("report_command")
 
 write_superpave_mix(source)
-write("sgc.toml", """
-[scenario]
-protocol = "sgc"
-seed = 3
-[mold]
-diameter_mm = 100.0
-height_mm = 150.0
-[mix]
-file = "mix.toml"
-[contact]
-law = "burgers"
-[settle]
-max_time_s = 0.5
-min_time_s = 0.05
-kinetic_energy_ratio = 1e-4
-mass_scale = 25.0
-[sgc]
-gyrations = 4
-n_ini = 2
-n_des = 3
-n_max = 4
-target_inertial_number = 2e-2
-[output]
-record_interval_s = 0.05
-""")
+write("sgc.toml", small_sgc_scenario(seed=3, gyrations=4, n_ini=2, n_des=3, n_max=4))
+
 r = run_command(hmadem, "run", "sgc.toml", "-o", "run", "--threads", "1")
 check(r.returncode == 0, f"the small SGC run ends with 0 (got {r.returncode}: {r.stderr[-400:]})")
 r = run_command(hmadem, "voids", "run")

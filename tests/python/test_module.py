@@ -15,37 +15,13 @@ import pytest
 import hmadem
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import write_superpave_mix  # noqa: E402
+from cli_support import small_sgc_scenario, write_superpave_mix  # noqa: E402
 
 BINARY = os.environ["HMADEM_BINARY"]
 SOURCE = os.environ["HMADEM_SOURCE_DIR"]
 
-SCENARIO = """
-[scenario]
-protocol = "sgc"
-seed = 5
-[mold]
-diameter_mm = 100.0
-height_mm = 150.0
-[mix]
-file = "mix.toml"
-[contact]
-law = "burgers"
-[settle]
-max_time_s = 0.5
-min_time_s = 0.05
-kinetic_energy_ratio = 1e-4
-mass_scale = 25.0
-[sgc]
-gyrations = 3
-n_ini = 1
-n_des = 2
-n_max = 3
-target_inertial_number = 2e-2
-snapshot_gyrations = [0, 3]
-[output]
-record_interval_s = 0.05
-"""
+SCENARIO = small_sgc_scenario(seed=5, gyrations=3, n_ini=1, n_des=2, n_max=3,
+                              snapshot_gyrations=[0, 3])
 
 
 @pytest.fixture(scope="module")

@@ -50,6 +50,37 @@ def write_superpave_mix(source, path="mix.toml", cutoff_mm=9.5, diameter_mm=100.
     return write(path, mix)
 
 
+def small_sgc_scenario(seed, gyrations, n_ini, n_des, n_max, snapshot_gyrations=None):
+    """The text of a short gyratory run on write_superpave_mix's mix.toml: a 100 mm mold, Burgers
+    contacts without the film, a half-second settle at mass scale 25, `gyrations` gyrations."""
+    snapshots = f"snapshot_gyrations = {list(snapshot_gyrations)}\n" if snapshot_gyrations else ""
+    return f"""
+[scenario]
+protocol = "sgc"
+seed = {seed}
+[mold]
+diameter_mm = 100.0
+height_mm = 150.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "burgers"
+[settle]
+max_time_s = 0.5
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+mass_scale = 25.0
+[sgc]
+gyrations = {gyrations}
+n_ini = {n_ini}
+n_des = {n_des}
+n_max = {n_max}
+target_inertial_number = 2e-2
+{snapshots}[output]
+record_interval_s = 0.05
+"""
+
+
 def write_study_base(source, replacements=()):
     """The chapter 7 study base (examples/study-base-sgc.toml and its ca-0.7 mix) for a study test,
     in the working folder as base.toml and mixes/ca-0.7.toml, with `replacements` (old, new) made
