@@ -3,10 +3,17 @@
 #include <fmt/core.h>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/mix/film_thickness.hpp"
 
 namespace hmadem::protocol {
 
 using io::Range;
+
+std::optional<double> FilmDefaults::shell_um(double fraction) const {
+  const double shell = mix::masticShellThickness_m(radii_m, fraction * masticToCoarse) / units::um;
+  if (!(shell > 0.0)) return std::nullopt;
+  return shell;
+}
 
 bool filmRequested(io::ScenarioReader& reader) {
   if (!reader.has("contact.film")) return false;
@@ -23,14 +30,25 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   const std::string from =
       reader.choice("contact.film.thickness_from", {"binder-film", "mastic-shell"}, "binder-film");
   const bool shell = from == "mastic-shell";
-  const std::optional<double> computed = shell ? defaults.shell_um : defaults.binderFilm_um;
+  if (reader.has("contact.film.shell_fraction") && !shell) {
+    throw InputError(reader.context("contact.film.shell_fraction",
+                                    "only with thickness_from = \"mastic-shell\""),
+                     "a fraction of the mastic shell for a film that is not a mastic shell");
+  }
+  const double fraction =
+      shell ? reader.number("contact.film.shell_fraction", Range::openClosed(0.0, 1.0), 1.0) : 1.0;
+  report.shellFraction = fraction;
+  const std::optional<double> computed =
+      shell ? defaults.shell_um(fraction) : defaults.binderFilm_um;
   if (reader.has("contact.film.thickness_um")) {
     report.thickness_um = reader.number("contact.film.thickness_um", Range::positive());
     report.thicknessSource = "scenario";
   } else if (computed) {
     report.thickness_um = *computed;
     report.thicknessSource =
-        shell ? "mix: mastic shell, fine aggregate + effective binder over the coarse surface"
+        shell ? fmt::format("mix: mastic shell, {}fine aggregate + effective binder over the "
+                            "coarse surface",
+                            fraction < 1.0 ? fmt::format("{:g} of the ", fraction) : "")
               : "mix: binder film thickness, surface-area method";
   } else {
     throw InputError(reader.context("contact.film.thickness_um", "> 0 µm"),
@@ -76,6 +94,7 @@ nlohmann::json filmJson(const FilmReport& film) {
   return {{"enabled", true},
           {"thickness_um", film.thickness_um},
           {"thickness_source", film.thicknessSource},
+          {"shell_fraction", film.shellFraction},
           {"residual_um", film.residual_um},
           {"residual_source", film.residualSource},
           {"core_youngs_modulus_GPa", film.coreModulus_GPa},

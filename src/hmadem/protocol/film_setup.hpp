@@ -15,16 +15,22 @@ namespace hmadem::protocol {
 
 // What the mix says about the film, before the scenario's keys: the mastic shell of the specimen's
 // particles and the mix's binder film (mix/film_thickness.hpp); unset without a mix.
-// `[contact.film] thickness_from` picks one ("binder-film", the default, or "mastic-shell").
+// `[contact.film] thickness_from` picks one ("binder-film", the default, or "mastic-shell"); with a
+// mastic shell, `shell_fraction` says how much of the mastic coats the stones.
 struct FilmDefaults {
-  std::optional<double> shell_um;       // mastic volume over the coarse surface (shell equation)
+  std::vector<double> radii_m;          // the specimen's particles, for the shell equation
+  double masticToCoarse = 0.0;          // V_mastic / V_CA of eq. 4-1; 0 without a mix
   std::optional<double> binderFilm_um;  // T_F by the surface-area method
+
+  // The shell that holds `fraction` of the mastic (mix/film_thickness.hpp); unset without a mix.
+  std::optional<double> shell_um(double fraction = 1.0) const;
 };
 
 // The film as the run uses it, for log.txt and summary.json.
 struct FilmReport {
   bool enabled = false;
   double thickness_um = 0.0, residual_um = 0.0;
+  double shellFraction = 1.0;  // of the mastic held as the shell (1 unless a mastic shell says so)
   std::string thicknessSource, residualSource;  // "scenario" or how the mix gave it
   double coreModulus_GPa = 0.0, coreFrictionAngle_deg = 0.0;
 };

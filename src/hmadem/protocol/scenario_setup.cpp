@@ -236,12 +236,10 @@ SceneDefinition readSceneDefinition(io::ScenarioReader& reader) {
 FilmDefaults filmDefaults(const ParticleDefinition& particles, const MixRatios& mix) {
   FilmDefaults defaults;
   if (mix.mixFile.empty() || particles.diameters_m.empty()) return defaults;
-  std::vector<double> radii(particles.diameters_m.size());
-  for (std::size_t p = 0; p < radii.size(); ++p) radii[p] = 0.5 * particles.diameters_m[p];
-  const double shell =
-      mix::masticShellThickness_m(radii, mix.ratios.fine_to_coarse + mix.ratios.binder_to_coarse) /
-      units::um;
-  if (shell > 0.0) defaults.shell_um = shell;
+  defaults.radii_m.resize(particles.diameters_m.size());
+  for (std::size_t p = 0; p < defaults.radii_m.size(); ++p)
+    defaults.radii_m[p] = 0.5 * particles.diameters_m[p];
+  defaults.masticToCoarse = mix.ratios.fine_to_coarse + mix.ratios.binder_to_coarse;
   defaults.binderFilm_um = mix.binderFilm_um;
   return defaults;
 }
