@@ -44,10 +44,10 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "hmadem: error: {}\n", e.what());
     return 2;
   } catch (const hmadem::OutputError& e) {
-    fmt::print(stderr,
-               "hmadem: error: {}; the files written before are kept whole (a run goes on from "
-               "its last checkpoint with --resume once there is room)\n",
-               e.what());
+    fmt::print(stderr, "hmadem: error: {}{}\n", e.what(),
+               e.filesKept() ? "; the files written before are kept whole (a run goes on from "
+                               "its last checkpoint with --resume once there is room)"
+                             : "");
     return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "hmadem: internal failure: {}\n", e.what());

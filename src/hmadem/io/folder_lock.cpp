@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -36,7 +37,7 @@ std::optional<FolderLock> FolderLock::tryAcquire(const std::string& dir) {
   if (::ftruncate(fd, 0) == 0) {
     [[maybe_unused]] const ssize_t written = ::pwrite(fd, pid.data(), pid.size(), 0);
   }
-  return FolderLock(fd);
+  return FolderLock(fd, dir);
 }
 
 bool FolderLock::isHeld(const std::string& dir) {
@@ -56,10 +57,19 @@ pid_t FolderLock::holder(const std::string& dir) {
   return n > 0 ? static_cast<pid_t>(std::strtol(text, nullptr, 10)) : 0;
 }
 
+bool FolderLock::inPlace() const {
+  struct stat held {};
+  struct stat named {};
+  if (fd_ < 0 || ::fstat(fd_, &held) != 0 || held.st_nlink == 0) return false;
+  if (::stat(lockPath(dir_).c_str(), &named) != 0) return false;
+  return held.st_dev == named.st_dev && held.st_ino == named.st_ino;
+}
+
 FolderLock& FolderLock::operator=(FolderLock&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = other.fd_;
+    dir_ = std::move(other.dir_);
     other.fd_ = -1;
   }
   return *this;

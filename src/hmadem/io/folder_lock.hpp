@@ -9,6 +9,7 @@
 #include <sys/types.h>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace hmadem::io {
 
@@ -23,15 +24,23 @@ class FolderLock {
   static pid_t holder(const std::string& dir);
   static std::string fileName() { return ".hmadem.lock"; }
 
-  FolderLock(FolderLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  // Whether the folder is still where it was locked: its lock file not unlinked and still the
+  // one at DIR/.hmadem.lock. False once the folder was deleted or moved away while the holder
+  // writes it (files already open would go on taking writes that nobody can read).
+  bool inPlace() const;
+
+  FolderLock(FolderLock&& other) noexcept : fd_(other.fd_), dir_(std::move(other.dir_)) {
+    other.fd_ = -1;
+  }
   FolderLock& operator=(FolderLock&& other) noexcept;
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
   ~FolderLock();
 
  private:
-  explicit FolderLock(int fd) : fd_(fd) {}
+  FolderLock(int fd, std::string dir) : fd_(fd), dir_(std::move(dir)) {}
   int fd_ = -1;
+  std::string dir_;
 };
 
 }  // namespace hmadem::io

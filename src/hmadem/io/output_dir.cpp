@@ -99,6 +99,15 @@ OutputDir OutputDir::reopen(const std::string& path) {
   return OutputDir(path, std::make_shared<FolderLock>(std::move(*lock)));
 }
 
+OutputError OutputDir::lostError(const std::string& when) const {
+  return OutputError("the output folder " + path_ +
+                         " was deleted or moved while the run wrote it (" + when +
+                         "); nothing more can be written there: what was written went with "
+                         "the folder (if it was moved, --resume -o with its new place goes on "
+                         "from its last checkpoint)",
+                     false);
+}
+
 std::string OutputDir::file(const std::string& name) const {
   return (fs::path(path_) / name).string();
 }

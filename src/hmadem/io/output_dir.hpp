@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "hmadem/core/output_error.hpp"
 #include "hmadem/io/folder_lock.hpp"
 
 namespace hmadem::io {
@@ -26,6 +27,11 @@ class OutputDir {
   const std::string& path() const { return path_; }
   // `path`/`name`, e.g. file("curve.csv").
   std::string file(const std::string& name) const;
+  // Whether the folder is still at `path` (FolderLock::inPlace): false once it was deleted or
+  // moved away while the run writes it.
+  bool inPlace() const { return lock_ && lock_->inPlace(); }
+  // The error of a folder no longer in place, found `when` ("at t = …", or the write that failed).
+  OutputError lostError(const std::string& when) const;
   // `path`/snapshots.
   std::string snapshots() const { return file("snapshots"); }  // kSnapshotsDir
 

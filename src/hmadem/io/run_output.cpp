@@ -126,6 +126,11 @@ void RunOutput::finishWarnings() {
 }
 
 void RunOutput::record(const CurveRow& row) {
+  // A folder deleted or moved while the run goes would take the writes of files already open
+  // without a word (issue 17, faults on disk): checked at every row, a stat and an fstat.
+  if (!dir_.inPlace()) {
+    throw dir_.lostError(fmt::format("found at t = {:g} s, step {:.0f}", row.time_s, row.step));
+  }
   checkDensity(row.air_voids_pct, row.cycle, "from the height");
   std::vector<double> values = {
       row.time_s,        row.step,    row.cycle,        row.height_mm,

@@ -46,9 +46,10 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   } else if (computed) {
     report.thickness_um = *computed;
     report.thicknessSource =
-        shell ? fmt::format("mix: mastic shell, {}fine aggregate + effective binder over the "
-                            "coarse surface",
-                            fraction < 1.0 ? fmt::format("{:g} of the ", fraction) : "")
+        shell ? fmt::format(
+                    "mix: mastic shell, {}fine aggregate + effective binder over the "
+                    "coarse surface",
+                    fraction < 1.0 ? fmt::format("{:g} of the ", fraction) : "")
               : "mix: binder film thickness, surface-area method";
   } else {
     throw InputError(reader.context("contact.film.thickness_um", "> 0 µm"),

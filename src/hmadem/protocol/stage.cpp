@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "hmadem/core/error.hpp"
+#include "hmadem/core/output_error.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/protocol/run_checkpoint.hpp"
 #include "hmadem/protocol/run_report.hpp"
@@ -137,6 +139,18 @@ StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, io::RunOutp
     }
   } catch (const InstabilityError& e) {
     outcome.code = reportInstability(e, runOutput, outcome.status);
+  } catch (const OutputError& e) {
+    // A write that failed because the folder went away says so (not "the files are kept").
+    const bool lost = e.filesKept() && !runOutput.dir().inPlace();
+    const OutputError error = lost ? runOutput.dir().lostError(e.what()) : e;
+    // In log.txt too, where it can still be written (a full disk may refuse this line as well);
+    // the console gets the message once, from the caller.
+    try {
+      runOutput.log().setEcho(false);
+      runOutput.log().line(std::string("error: ") + error.what());
+    } catch (const OutputError&) {
+    }
+    throw error;
   }
   checkpoints.logTally();
   // The rows of the last stage are the run's; a run that failed before it has none.
