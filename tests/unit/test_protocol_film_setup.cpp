@@ -53,9 +53,9 @@ TEST(FilmSetup, MasticShellHoldsTheMixsMasticOrTheGivenFraction) {
 
 TEST(FilmSetup, ShellFractionIsRefusedOutOfRangeOrWithoutAShell) {
   const FilmDefaults d = twoSizes();
-  for (const char* bad : {"thickness_from = \"mastic-shell\"\nshell_fraction = 0.0\n",
-                          "thickness_from = \"mastic-shell\"\nshell_fraction = 1.5\n",
-                          "shell_fraction = 0.5\n"}) {
+  for (const char* bad :
+       {"thickness_from = \"mastic-shell\"\nshell_fraction = 0.0\n",
+        "thickness_from = \"mastic-shell\"\nshell_fraction = 1.5\n", "shell_fraction = 0.5\n"}) {
     try {
       read(bad, d);
       ADD_FAILURE() << "accepted: " << bad;
