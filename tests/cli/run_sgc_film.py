@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, film_sgc_scenario, run_command, write, write_superpave_mix  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_film")
@@ -30,34 +30,8 @@ area = 0.41 + sum(factors[s] * p / 100.0 for s, p in zip(sieves, passing) if s i
 check(all(s in sieves for s in factors), "the example mix has every surface-area sieve")
 binder_film_um = 1000.0 * pb / ((100.0 - pb) * 1.03 * area)
 
-SCENARIO = """
-[scenario]
-protocol = "sgc"
-seed = 3
-[mold]
-diameter_mm = 100.0
-height_mm = 250.0
-[mix]
-file = "mix.toml"
-[contact]
-law = "burgers"
-[contact.film]
-{film}
-[settle]
-max_time_s = 0.4
-min_time_s = 0.05
-kinetic_energy_ratio = 1e-4
-mass_scale = 25.0
-[sgc]
-gyrations = 2
-n_ini = 1
-n_des = 2
-n_max = 2
-target_inertial_number = 1e-2
-snapshot_gyrations = [0, 2]
-"""
 
-scenario = write("sgc.toml", SCENARIO.format(film=""))
+scenario = write("sgc.toml", film_sgc_scenario())
 subprocess.run(["rm", "-rf", "out"])
 r = run_command(hmadem, "run", scenario, "-o", "out", "--threads", "2")
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")
@@ -84,7 +58,7 @@ check(overlap.get("max_pct_of_radii_sum", 100.0) < 3.0, f"max stone overlap < 3 
 
 
 def expect2(film_lines, what, key):
-    path = write("bad.toml", SCENARIO.format(film=film_lines))  # noqa: E501
+    path = write("bad.toml", film_sgc_scenario(film=film_lines))
     subprocess.run(["rm", "-rf", "bad"])
     r = run_command(hmadem, "run", path, "-o", "bad")
     check(r.returncode == 2, f"{what}: exit 2 (got {r.returncode})")
@@ -98,7 +72,7 @@ expect2("thickness_um = -1.0", "negative film", "contact.film.thickness_um")
 expect2('thickness_from = "mastic-shel"', "a typo in thickness_from", "mastic-shell")
 expect2("[contact.core]\nyoungs_modulus_GPa = 0.0", "a core without stiffness",
         "contact.core.youngs_modulus_GPa")
-linear = SCENARIO.format(film="").replace('law = "burgers"', 'law = "linear"')
+linear = film_sgc_scenario(law="linear").replace("[contact.burgers]\n", "")
 r = run_command(hmadem, "run", write("linear.toml", linear), "-o", "bad-linear")
 check(r.returncode == 2 and "contact.law" in r.stderr, f"film with the linear law: exit 2 ({r.stderr[:200]})")
 check.finish()

@@ -20,40 +20,16 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, film_sgc_scenario, write, write_superpave_mix  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_speed_invariance")
 write_superpave_mix(source, "mix.toml", cutoff_mm=9.5, height_mm=90.0)
 GYRATIONS = 50
-scenario = write("sgc.toml", f"""
-[scenario]
-protocol = "sgc"
-seed = 3
-[mold]
-diameter_mm = 100.0
-height_mm = 250.0
-[mix]
-file = "mix.toml"
-[contact]
-law = "burgers"
-[contact.burgers]
-eta1_MPa_s = 10308.56   # table 3.1 at 150 °C x 10: creep slow against a gyration (docstring)
-[contact.film]
-thickness_from = "mastic-shell"
-shell_fraction = 0.57
-[settle]
-max_time_s = 0.4
-min_time_s = 0.05
-kinetic_energy_ratio = 1e-4
-mass_scale = 25.0
-[sgc]
-gyrations = {GYRATIONS}
-n_ini = 8
-n_des = {GYRATIONS}
-n_max = {GYRATIONS}
-target_inertial_number = 1e-2
-""")
+# table 3.1 at 150 °C x 10: creep slow against a gyration (docstring)
+scenario = write("sgc.toml", film_sgc_scenario(
+    film='thickness_from = "mastic-shell"\nshell_fraction = 0.57', burgers="eta1_MPa_s = 10308.56",
+    gyrations=GYRATIONS, n_ini=8, n_des=GYRATIONS, n_max=GYRATIONS, snapshot_gyrations=None))
 
 runs = {}
 for rpm in (30, 60):

@@ -96,6 +96,21 @@ snapshot_interval_s = {snapshot_interval_s:g}
 """
 
 
+def _short_sgc(settle_s, gyrations, n_ini, n_des, n_max, inertial_number):
+    """The [settle] (at most `settle_s`, mass scale 25) and [sgc] tables of a short gyratory run."""
+    return f"""[settle]
+max_time_s = {settle_s:g}
+min_time_s = 0.05
+kinetic_energy_ratio = 1e-4
+mass_scale = 25.0
+[sgc]
+gyrations = {gyrations}
+n_ini = {n_ini}
+n_des = {n_des}
+n_max = {n_max}
+target_inertial_number = {inertial_number:g}"""
+
+
 def small_sgc_scenario(seed, gyrations, n_ini, n_des, n_max, snapshot_gyrations=None):
     """The text of a short gyratory run on write_superpave_mix's mix.toml: a 100 mm mold, Burgers
     contacts without the film, a half-second settle at mass scale 25, `gyrations` gyrations."""
@@ -111,20 +126,36 @@ height_mm = 150.0
 file = "mix.toml"
 [contact]
 law = "burgers"
-[settle]
-max_time_s = 0.5
-min_time_s = 0.05
-kinetic_energy_ratio = 1e-4
-mass_scale = 25.0
-[sgc]
-gyrations = {gyrations}
-n_ini = {n_ini}
-n_des = {n_des}
-n_max = {n_max}
-target_inertial_number = 2e-2
+{_short_sgc(0.5, gyrations, n_ini, n_des, n_max, 2e-2)}
 {snapshots}[output]
 record_interval_s = 0.05
 """
+
+
+def film_sgc_scenario(film="", burgers="", gyrations=2, n_ini=1, n_des=2, n_max=2,
+                      snapshot_gyrations=(0, 2), law="burgers"):
+    """The text of a short gyratory run with the mastic film on write_superpave_mix's mix.toml
+    (at a 9.5 mm cut-off, 90 mm high: about 160 particles): a 100 mm mold, seed 3, a 0.4 s settle
+    at mass scale 25, I = 1e-2. `film` and `burgers` are lines put under [contact.film] and
+    [contact.burgers]."""
+    snapshots = f"snapshot_gyrations = {list(snapshot_gyrations)}\n" if snapshot_gyrations else ""
+    return f"""
+[scenario]
+protocol = "sgc"
+seed = 3
+[mold]
+diameter_mm = 100.0
+height_mm = 250.0
+[mix]
+file = "mix.toml"
+[contact]
+law = "{law}"
+[contact.burgers]
+{burgers}
+[contact.film]
+{film}
+{_short_sgc(0.4, gyrations, n_ini, n_des, n_max, 1e-2)}
+{snapshots}"""
 
 
 def write_study_base(source, replacements=()):
