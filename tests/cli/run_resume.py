@@ -181,8 +181,20 @@ with open("mix.toml") as f:
     mix = f.read()
 write("mix.toml", mix + "# edited\n")
 refused([sgc, "-o", "sgc-stopped", "--resume", "--set", FAST], "sgc-stopped",
-        ["the mix file mix.toml changed"], "a mix file edited")
+        ["the file mix.toml (mix.file) changed"], "a mix file edited")
 write("mix.toml", mix)
+
+# So is a clump template edited since the run started (the checkpoint holds every input file).
+with open(os.path.join(source, "examples/clumps/angular-4.csv")) as f:
+    clump = f.read()
+write("clump.csv", clump)
+CLUMPS = ["--set", 'particles.shape="file"', "--set", 'particles.shape_file="clump.csv"']
+shutil.rmtree("clump-stopped", ignore_errors=True)
+process = start(settle, "clump-stopped", *CLUMPS)
+kill_when(process, "clump-stopped", lambda: rows("clump-stopped/curve.csv") >= 2, "clump refusal")
+write("clump.csv", clump.replace("4.5,0.5,0.0,3.2", "4.5,0.5,0.0,3.1"))
+refused([settle, "-o", "clump-stopped", "--resume", "--set", FAST, *CLUMPS], "clump-stopped",
+        ["the file clump.csv (particles.shape_file) changed"], "a clump template edited")
 
 # --- vibratory and kneading (the determinism benchmark's cases): midway and late ------------
 for case in ["vibratory", "kneading"]:

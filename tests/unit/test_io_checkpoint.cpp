@@ -2,6 +2,7 @@
 // (core/state_archive.hpp): a round trip gives back every byte, and a truncated, corrupted,
 // foreign or other-version file is refused with an InputError naming the file.
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -26,8 +27,10 @@ std::string scratch(const std::string& name) {
 
 Checkpoint sample() {
   Checkpoint c;
-  c.identity = {
-      "s.toml", "[scenario]\nprotocol = \"settle\"\nseed = 3\n", {"a.b=1", "c.d=2"}, "", ""};
+  c.identity = {"s.toml",
+                "[scenario]\nprotocol = \"settle\"\nseed = 3\n",
+                {"a.b=1", "c.d=2"},
+                {{"mix.file", "mix.toml", "[gradation]\n"}}};
   c.step = 12345;
   c.time_s = 0.1 + 0.2;  // not a round number: the bits must come back
   for (int i = 0; i < 1000; ++i) c.state.push_back(static_cast<std::uint8_t>(i * 7));
@@ -84,15 +87,19 @@ TEST(Checkpoint, RefusesDamagedForeignAndOtherVersions) {
   EXPECT_NE(refusal(path).find("not an hmadem checkpoint"), std::string::npos);
 
   std::vector<char> version = good;
-  version[8] = 2;  // the version field follows the 8-byte magic
+  version[8] = static_cast<char>(kCheckpointVersion + 1);  // the field after the 8-byte magic
   writeBytes(path, version);
-  EXPECT_NE(refusal(path).find("format version 2"), std::string::npos) << refusal(path);
+  const std::string other = fmt::format("format version {}", kCheckpointVersion + 1);
+  EXPECT_NE(refusal(path).find(other), std::string::npos) << refusal(path);
+  version[8] = 1;  // the first format (the mix file alone in the identity)
+  writeBytes(path, version);
+  EXPECT_NE(refusal(path).find("format version 1"), std::string::npos) << refusal(path);
 
   EXPECT_NE(refusal(scratch("missing.bin")).find("no checkpoint"), std::string::npos);
 }
 
 TEST(Checkpoint, IdentityChangeNamesWhatChanged) {
-  const RunIdentity was{"s.toml", "a = 1\nb = 2\n", {"x.y=1"}, "", ""};
+  const RunIdentity was{"s.toml", "a = 1\nb = 2\n", {"x.y=1"}, {}};
   EXPECT_EQ(identityChange(was, was), "");
   RunIdentity now = was;
   now.overrides = {"x.y=2"};
@@ -104,9 +111,18 @@ TEST(Checkpoint, IdentityChangeNamesWhatChanged) {
   const std::string text = identityChange(was, now);
   EXPECT_NE(text.find("line 2 was \"b = 2\", is now \"b = 3\""), std::string::npos) << text;
   now = was;
-  now.mixFile = "mix.toml";
-  now.mixText = "[gradation]\n";
-  EXPECT_NE(identityChange(was, now).find("the mix file mix.toml changed"), std::string::npos);
+  now.inputs = {{"mix.file", "mix.toml", "[gradation]\n"}};
+  EXPECT_NE(identityChange(was, now).find("mix.file = \"mix.toml\" is new"), std::string::npos);
+  RunIdentity shaped = now;
+  shaped.inputs.push_back({"particles.shape_file", "clump.csv", "x,y,z,r\n0,0,0,0.5\n"});
+  RunIdentity edited = shaped;
+  edited.inputs[1].text = "x,y,z,r\n0,0,0,0.4\n";
+  const std::string clump = identityChange(shaped, edited);
+  EXPECT_NE(clump.find("the file clump.csv (particles.shape_file) changed"), std::string::npos)
+      << clump;
+  EXPECT_NE(identityChange(shaped, now).find("particles.shape_file = \"clump.csv\" was read"),
+            std::string::npos);
+  EXPECT_EQ(identityChange(shaped, shaped), "");
 }
 
 TEST(StateArchive, ParticlesComeBackWithEveryArray) {

@@ -44,8 +44,11 @@ void persistPayload(StateArchive& a, Checkpoint& c) {
   a.text(c.identity.scenarioFile);
   a.text(c.identity.scenarioText);
   a.each(c.identity.overrides, [](StateArchive& x, std::string& s) { x.text(s); });
-  a.text(c.identity.mixFile);
-  a.text(c.identity.mixText);
+  a.each(c.identity.inputs, [](StateArchive& x, InputFile& f) {
+    x.text(f.key);
+    x.text(f.path);
+    x.text(f.text);
+  });
   a.value(c.step);
   a.value(c.time_s);
   a.array(c.state);
@@ -184,9 +187,23 @@ std::string identityChange(const RunIdentity& recorded, const RunIdentity& now) 
         now.scenarioFile, k + 1, k < a.size() ? a[k] : "(end of file)",
         k < b.size() ? b[k] : "(end of file)"));
   }
-  if (recorded.mixText != now.mixText || recorded.mixFile != now.mixFile) {
-    changes.push_back(fmt::format("the mix file {} changed since the run started",
-                                  now.mixFile.empty() ? recorded.mixFile : now.mixFile));
+  for (const InputFile& f : recorded.inputs) {
+    const auto same = std::find_if(now.inputs.begin(), now.inputs.end(),
+                                   [&](const InputFile& g) { return g.key == f.key; });
+    if (same == now.inputs.end()) {
+      changes.push_back(
+          fmt::format("{} = \"{}\" was read when the run started, not now", f.key, f.path));
+    } else if (same->path != f.path || same->text != f.text) {
+      changes.push_back(
+          fmt::format("the file {} ({}) changed since the run started", same->path, f.key));
+    }
+  }
+  for (const InputFile& g : now.inputs) {
+    if (std::none_of(recorded.inputs.begin(), recorded.inputs.end(),
+                     [&](const InputFile& f) { return f.key == g.key; })) {
+      changes.push_back(
+          fmt::format("{} = \"{}\" is new (the run started without it)", g.key, g.path));
+    }
   }
   std::string out;
   for (const std::string& c : changes) out += (out.empty() ? "" : "; ") + c;

@@ -13,15 +13,21 @@
 
 namespace hmadem::io {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: every input file, not the mix alone
+
+// A file the scenario reads besides itself: the [mix] file, a clump template.
+struct InputFile {
+  std::string key;   // the scenario key that names it ("mix.file", "particles.shape_file")
+  std::string path;  // as the key gives it (for messages)
+  std::string text;  // its bytes
+};
 
 // What a run was started with.
 struct RunIdentity {
   std::string scenarioFile;            // as given on the command line (for messages)
   std::string scenarioText;            // the file's bytes
   std::vector<std::string> overrides;  // --set section.key=value, in order
-  std::string mixFile;                 // the [mix] file the scenario reads ("" when none)
-  std::string mixText;                 // its bytes
+  std::vector<InputFile> inputs;       // in the order the scenario names them
 };
 
 struct Checkpoint {

@@ -97,10 +97,13 @@ CheckpointSettings checkpointSettings(io::ScenarioReader& reader, const RunOptio
   settings.identity.scenarioFile = options.scenarioFile;
   settings.identity.scenarioText = readText(options.scenarioFile);
   settings.identity.overrides = options.overrides;
-  if (reader.has("mix.file")) {
-    settings.identity.mixFile = reader.text("mix.file");
-    settings.identity.mixText = readText(
-        (std::filesystem::path(reader.file()).parent_path() / settings.identity.mixFile).string());
+  // Every file the scenario reads, each relative to the scenario's folder unless absolute.
+  for (const char* key : {"mix.file", "particles.shape_file"}) {
+    if (!reader.has(key)) continue;
+    const std::filesystem::path file = reader.text(key);
+    const std::filesystem::path resolved =
+        file.is_absolute() ? file : std::filesystem::path(reader.file()).parent_path() / file;
+    settings.identity.inputs.push_back({key, file.string(), readText(resolved.string())});
   }
   if (!options.resume) return settings;
   if (options.force) {
