@@ -10,14 +10,22 @@ if(NOT pybind11_FOUND)
   message(STATUS "hmadem: pybind11 not found (Debian pybind11-dev): no Python module")
   return()
 endif()
-pybind11_add_module(hmadem_python_core MODULE hmadem_python.cpp)
+pybind11_add_module(hmadem_python_core MODULE hmadem_python.cpp bind_formulas.cpp)
 set_target_properties(hmadem_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                     ${CMAKE_CURRENT_BINARY_DIR}/hmadem)
-target_link_libraries(hmadem_python_core PRIVATE hmadem_report hmadem_protocol)
-# The pure-Python part of the package sits beside the extension in the build folder.
-add_custom_command(TARGET hmadem_python_core POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different
-                           ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/__init__.py
-                           ${CMAKE_CURRENT_BINARY_DIR}/hmadem/__init__.py)
+target_link_libraries(hmadem_python_core PRIVATE hmadem_report hmadem_protocol hmadem_study)
+# The pure-Python part of the package sits beside the extension in the build folder, copied again
+# whenever a .py file changes (building hmadem_python_core builds it).
+set(hmadem_python_sources __init__.py formulas.py)
+set(hmadem_python_copies)
+foreach(file IN LISTS hmadem_python_sources)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hmadem/${file}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/${file}
+                             ${CMAKE_CURRENT_BINARY_DIR}/hmadem/${file}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hmadem/${file})
+  list(APPEND hmadem_python_copies ${CMAKE_CURRENT_BINARY_DIR}/hmadem/${file})
+endforeach()
+add_custom_target(hmadem_python_files ALL DEPENDS ${hmadem_python_copies})
+add_dependencies(hmadem_python_core hmadem_python_files)
 set(HMADEM_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
 set(HMADEM_PYTHON_INTERPRETER ${PYTHON_EXECUTABLE} PARENT_SCOPE)

@@ -27,6 +27,8 @@
 
 namespace py = pybind11;
 
+void bindFormulas(py::module_& m);  // bind_formulas.cpp
+
 namespace {
 
 // Columns of a numeric CSV file, in header order, as numpy arrays.
@@ -39,6 +41,21 @@ py::dict readCsvColumns(const std::string& path) {
         py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
   }
   return columns;
+}
+
+// A CSV file with text cells (study.csv: specimen names, level labels) as a list of dicts of
+// strings, read by the reader of `hmadem report`'s study page.
+py::list readCsvRows(const std::string& path) {
+  const hmadem::io::CsvTextTable table = hmadem::io::readCsvText(path);
+  py::list rows;
+  for (const auto& cells : table.rows) {
+    py::dict row;
+    for (std::size_t k = 0; k < table.header.size(); ++k) {
+      row[py::str(table.header[k])] = k < cells.size() ? cells[k] : std::string();
+    }
+    rows.append(row);
+  }
+  return rows;
 }
 
 std::string readJsonText(const std::string& path) {
@@ -148,6 +165,7 @@ PYBIND11_MODULE(_core, m) {
     }
   });
   m.def("read_csv_columns", &readCsvColumns, py::arg("path"));
+  m.def("read_csv_rows", &readCsvRows, py::arg("path"));
   m.def("read_json_text", &readJsonText, py::arg("path"));
   m.def("read_snapshot_index", &snapshotIndex, py::arg("path"));
   m.def("run_scenario", &runScenario, py::arg("scenario"), py::arg("out"), py::arg("overrides"),
@@ -162,4 +180,5 @@ PYBIND11_MODULE(_core, m) {
         py::arg("E2"), py::arg("eta2"), py::arg("frequency_Hz"));
   m.def("write_report", &writeFolderReport, py::arg("dir"), py::arg("out"), py::arg("lab"),
         py::arg("force"));
+  bindFormulas(m);
 }

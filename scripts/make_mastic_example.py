@@ -2,7 +2,10 @@
 """Writes examples/mastic/superpave-mastic-synthetic.csv: SYNTHETIC dynamic modulus data of a
 Superpave mastic in the founding document's test plan (section 3.5: 5, 20, 30 °C; 0.01, 0.1, 0.2,
 0.5, 1, 2.5, 10, 20, 25 Hz), made from stated parameters with 2 % multiplicative Gaussian noise
-(seed 2011). Pure Python (no numpy) so that it runs anywhere the repo builds.
+(seed 2011). The master curve (eq. 3.23) and the Arrhenius shift are the program's own
+(hmadem.MasterCurve of the Python module, the C++ of `hmadem fit-burgers`), not a copy.
+
+    scripts/make_mastic_example.py [--out PATH]   (default examples/mastic/superpave-mastic-synthetic.csv)
 
 Where the parameters come from (the document's own data are only figures, not numbers):
   * sigmoid at T_ref = 20 °C (eq. 3.23, log10 MPa, reduced frequency in Hz):
@@ -18,31 +21,29 @@ Where the parameters come from (the document's own data are only figures, not nu
 So the data set is what a mastic obeying time–temperature superposition with table 3.1's
 high-temperature behaviour would give in the 5–30 °C test plan. It is not measured data.
 """
-import math
+import argparse
 import os
 import random
 
+import hmadem_module
+
 DELTA, ALPHA, BETA, GAMMA = 0.90, 3.10, -0.742, -0.406
 T_REF_C, EA_KJ_PER_MOL = 20.0, 142.0
-R = 8.314462618
 TEMPERATURES_C = [5.0, 20.0, 30.0]
 FREQUENCIES_HZ = [0.01, 0.1, 0.2, 0.5, 1.0, 2.5, 10.0, 20.0, 25.0]
 NOISE, SEED = 0.02, 2011
 
 
-def log10_shift(t_c):
-    return EA_KJ_PER_MOL * 1e3 / (R * math.log(10.0)) * (1.0 / (t_c + 273.15) - 1.0 / (T_REF_C + 273.15))
-
-
-def log10_modulus(f_hz, t_c):
-    x = math.log10(f_hz) + log10_shift(t_c)
-    return DELTA + ALPHA / (1.0 + math.exp(BETA + GAMMA * x))
-
-
 def main():
-    rng = random.Random(SEED)
     here = os.path.dirname(os.path.abspath(__file__))
-    path = os.path.join(here, "..", "examples", "mastic", "superpave-mastic-synthetic.csv")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=os.path.join(here, "..", "examples", "mastic",
+                                                  "superpave-mastic-synthetic.csv"))
+    path = ap.parse_args().out
+    hmadem = hmadem_module.load()
+    curve = hmadem.MasterCurve(DELTA, ALPHA, BETA, GAMMA, shift="arrhenius",
+                               coefficients=[EA_KJ_PER_MOL], reference_temperature_C=T_REF_C)
+    rng = random.Random(SEED)
     with open(path, "w", encoding="utf-8") as out:
         out.write("# SYNTHETIC data, not measured: made by scripts/make_mastic_example.py from a\n")
         out.write(f"# sigmoid delta={DELTA} alpha={ALPHA} beta={BETA} gamma={GAMMA} at {T_REF_C:g} C,\n")
@@ -50,7 +51,7 @@ def main():
         out.write("temperature_C,frequency_Hz,dynamic_modulus_MPa\n")
         for t in TEMPERATURES_C:
             for f in FREQUENCIES_HZ:
-                modulus = 10.0 ** log10_modulus(f, t) * (1.0 + NOISE * rng.gauss(0.0, 1.0))
+                modulus = curve.modulus_MPa(f, t) * (1.0 + NOISE * rng.gauss(0.0, 1.0))
                 out.write(f"{t:g},{f:g},{modulus:.2f}\n")
     print(f"wrote {os.path.normpath(path)}")
 

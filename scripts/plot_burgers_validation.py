@@ -9,14 +9,12 @@
    Superpave 150 °C mastic of table 3.1 between two 2.36 mm aggregates (contact form K = E·D).
 3. burgers_dynamic_modulus.png: |E*| and phase angle from sinusoidal loading at the document's
    test frequencies 0.01–25 Hz against eq. 3.16 and 3.13 (Superpave 150 °C, contact form).
-Prints a Markdown table of the numbers for the page.
+Prints a Markdown table of the numbers for the page. verify.csv and summary.json are read, and
+eq. 3.16 / 3.13 computed, by the hmadem Python module (the program's own readers and model).
 """
 
 import argparse
-import csv
 import glob
-import json
-import math
 import os
 import subprocess
 import sys
@@ -26,6 +24,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import hmadem_module  # noqa: E402
+
 DOCUMENT = {"Km": 1.2e8, "Cm": 3e8, "Kk": 1.2e8, "Ck": 3e8}
 # Table 3.1, Superpave, 150 °C: E1 19.960 MPa, η1 1030.856 MPa·s, E2 19.255 MPa, η2 3.717 MPa·s,
 # times D = R_a + R_b = 2.36 mm (appendix A2).
@@ -34,18 +34,7 @@ SUPERPAVE = {"Km": 19.960e6 * D, "Cm": 1030.856e6 * D, "Kk": 19.255e6 * D, "Ck":
 FREQUENCIES = [0.01, 0.1, 0.2, 0.5, 1.0, 2.5, 10.0, 20.0, 25.0]
 
 
-def import_hmadem(root):
-    """The Python module of the newest build (build/<preset>/python)."""
-    found = sorted(glob.glob(os.path.join(root, "build", "*", "python", "hmadem", "__init__.py")),
-                   key=os.path.getmtime)
-    if not found:
-        sys.exit("no build/*/python/hmadem: build first (pybind11-dev)")
-    sys.path.insert(0, os.path.dirname(os.path.dirname(found[-1])))
-    import hmadem as module
-    return module
-
-
-hm = import_hmadem(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+hm = hmadem_module.load()
 
 
 def find_hmadem(root):
@@ -62,11 +51,9 @@ def verify(hmadem, work, name, test, params, *extra):
         cmd += ["--" + key, repr(value)]
     cmd += [str(e) for e in extra]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(os.path.join(out, "verify.csv")) as f:
-        rows = [(float(r["time_s"]), float(r["simulated"]), float(r["analytic"])) for r in csv.DictReader(f)]
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
-    return rows, summary
+    c = hm.read_csv(os.path.join(out, "verify.csv"))
+    rows = list(zip(c["time_s"].tolist(), c["simulated"].tolist(), c["analytic"].tolist()))
+    return rows, hm.read_json(os.path.join(out, "summary.json"))
 
 
 def dynamic(p, f):

@@ -3,8 +3,10 @@
 height, and from particle volumes) against gyrations, one line per folder.
 
     scripts/plot_sgc_curves.py OUT.png LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+
+curve.csv is read by the hmadem Python module (hmadem.read_csv), the program's own reader.
 """
-import csv
+import os
 import sys
 
 import matplotlib
@@ -12,22 +14,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_curve(folder):
-    with open(f"{folder}/curve.csv") as f:
-        rows = list(csv.DictReader(f))
-    return {key: [float(r[key]) for r in rows] for key in rows[0]}
+import hmadem_module  # noqa: E402
 
 
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
-        return 2
+        return 0 if len(argv) == 2 and argv[1] in ("-h", "--help") else 2
+    hmadem = hmadem_module.load()
     out = argv[1]
     fig, (ax_h, ax_v) = plt.subplots(1, 2, figsize=(10, 4))
     for spec in argv[2:]:
         label, folder = spec.split("=", 1)
-        c = read_curve(folder)
+        c = hmadem.read_csv(os.path.join(folder, "curve.csv"))
         ax_h.plot(c["cycle"], c["height_mm"], marker="o", ms=3, label=label)
         line = ax_v.plot(c["cycle"], c["air_voids_pct"], marker="o", ms=3, label=f"{label} (height)")
         ax_v.plot(c["cycle"], c["air_voids_particles_pct"], ls="--", color=line[0].get_color(),

@@ -5,9 +5,9 @@
 
 Reads OUT/results.csv, OUT/curves.csv and, for the particle traces, the per-gyration specimen
 files of OUT/runs/angle-1.25 and OUT/runs/angle-0. Writes sgc_<group>.png into FIGURE_DIR for
-every group that has finished cases.
+every group that has finished cases. Every file is read by the hmadem Python module
+(hmadem.read_csv_rows for the tables, hmadem.open_run for the snapshots and their specimens).
 """
-import csv
 import os
 import sys
 
@@ -16,13 +16,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import hmadem_module  # noqa: E402
+
 # Table 4.1 of the founding document: DEM air voids at 208 gyrations.
 TABLE_41 = {"superpave": 1.24, "sma": 2.05}
 
 
 def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
+    return hmadem_module.load().read_csv_rows(path)
 
 
 def curves_by_case(out):
@@ -100,14 +101,13 @@ def plot_table41(rows, curves, path):
 
 
 def specimen_series(run_dir):
-    index = read(os.path.join(run_dir, "snapshots/index.csv"))
+    hmadem = hmadem_module.load()
     series, seen = [], set()
-    for row in index:
+    for row in hmadem.open_run(run_dir).snapshots:
         if row["cycle"] in seen:
             continue
         seen.add(row["cycle"])
-        points = read(os.path.join(run_dir, "snapshots", row["specimen"]))
-        series.append([(float(p["x_mm"]), float(p["y_mm"]), float(p["z_mm"])) for p in points])
+        series.append([tuple(p) for p in hmadem.Specimen(row["path"]).positions_mm.tolist()])
     return series
 
 

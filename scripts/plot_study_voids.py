@@ -5,10 +5,11 @@ equal area, centre to wall) as the mean over each row's replicates, and the hete
 against the factor (as figures 7.8–7.17 of the founding document).
 
 usage: /usr/bin/python3 scripts/plot_study_voids.py STUDY_DIR OUT_PREFIX
-writes OUT_PREFIX_vertical.png, OUT_PREFIX_lateral.png, OUT_PREFIX_hi.png"""
-import csv
-import json
-import math
+writes OUT_PREFIX_vertical.png, OUT_PREFIX_lateral.png, OUT_PREFIX_hi.png
+
+study.csv and correlations.json are read, and the layers' and regions' positions computed, by the
+hmadem Python module (hmadem.open_study, hmadem.voids_profile_positions: the C++ of `hmadem
+voids`), not by a copy here."""
 import sys
 
 import matplotlib
@@ -16,9 +17,16 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import hmadem_module  # noqa: E402
+
+if len(sys.argv) != 3 or sys.argv[1] in ("-h", "--help"):
+    print(__doc__)
+    sys.exit(0 if len(sys.argv) == 2 else 2)
+hmadem = hmadem_module.load()
 study, prefix = sys.argv[1], sys.argv[2]
-rows = [r for r in csv.DictReader(open(f"{study}/study.csv")) if r["status"] == "done"]
-groups = json.load(open(f"{study}/correlations.json"))
+opened = hmadem.open_study(study)
+rows = [r for r in opened.rows if r["status"] == "done"]
+groups = opened.correlations
 layers = sum(1 for k in rows[0] if k.startswith("vertical_pct_"))
 regions = sum(1 for k in rows[0] if k.startswith("lateral_pct_"))
 
@@ -35,9 +43,9 @@ def label(row_id, factor):
     return f"row {row_id}: {factor} = {r[factor]}"
 
 
-z = [(i + 0.5) / layers for i in range(layers)]
-# Region k spans radii R·sqrt(k/K) … R·sqrt((k+1)/K): plotted at its mid radius over R.
-rho = [0.5 * (math.sqrt(k / regions) + math.sqrt((k + 1) / regions)) for k in range(regions)]
+# Layer mid-heights over the height, region mid-boundaries over the wall's (regions of equal area),
+# as voids.svg draws them.
+z, rho = (list(a) for a in hmadem.voids_profile_positions(layers, regions))
 
 for kind, count, xs, xlabel, name in [
     ("vertical", layers, z, "relative height (0 bottom, 1 top)", "vertical"),

@@ -8,16 +8,25 @@ Every case is a `hmadem run` of a scenario written into OUT/inputs from the repo
 the page). A case whose OUT/runs/NAME/summary.json says "done" is not run again, so the script can
 be interrupted and started again. At the end it writes OUT/results.csv (one row per case) and
 OUT/curves.csv (every curve row of every case), which scripts/plot_sgc_validation.py plots.
+summary.json and curve.csv are read by the hmadem Python module (hmadem.read_json,
+hmadem.read_csv_rows: the program's own readers; the rows keep the numbers as the run wrote them,
+so the tables copy them unchanged).
+
+The cases are a hand-picked list, not a factorial: one-factor sweeps around one base run that
+share its packing (seed) or its mass scale (scale_from, same_as), each writing its own mix file
+(specimen size, cut-off). A study plan cannot express that (its specimens get distinct seeds and
+--set overrides only), so the list stays here.
 """
 import argparse
 import csv
-import json
 import math
 import os
 import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
+
+import hmadem_module
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -109,8 +118,7 @@ CASES = [
 
 
 def summary_of(out, name):
-    with open(os.path.join(out, "runs", name, "summary.json")) as f:
-        return json.load(f)
+    return hmadem_module.load().read_json(os.path.join(out, "runs", name, "summary.json"))
 
 
 def write_inputs(c, inputs, study_dir):
@@ -191,10 +199,12 @@ record_interval_s = 0.05
 
 
 def finished(run_dir):
+    path = os.path.join(run_dir, "summary.json")
+    if not os.path.isfile(path):
+        return False
     try:
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            return json.load(f).get("status") == "done"
-    except (OSError, ValueError):
+        return hmadem_module.load().read_json(path).get("status") == "done"
+    except ValueError:  # hmadem.InputError: a half-written file
         return False
 
 
@@ -247,8 +257,7 @@ def collect(cases, out, partial=False):
         if not done and not (partial and os.path.isfile(os.path.join(run_dir, "curve.csv"))):
             continue
         s = summary_of(out, c["same_as"] or c["name"]) if done else {}
-        with open(os.path.join(run_dir, "curve.csv")) as f:
-            curve = list(csv.DictReader(f))
+        curve = hmadem_module.load().read_csv_rows(os.path.join(run_dir, "curve.csv"))
         if not curve:
             continue
         for r in curve:

@@ -7,10 +7,14 @@ Every run is `hmadem run examples/{vibratory,kneading}-sma.toml` with `--set` ov
 and written to OUT_DIR/runs.txt), one thread each, one after the other. The specimens are SMALL on
 purpose (the SMA 19 mix cut at --cutoff-mm, default 9.5 mm, so a few hundred to a thousand
 particles) and the times short: the development machine has two cores shared by a team. The
-figures go to OUT_DIR/*.png (docs/validation/ keeps copies).
+figures go to OUT_DIR/*.png (docs/validation/ keeps copies). curve.csv is read by the hmadem
+Python module (hmadem.read_csv, the program's own reader).
+
+The runs are one-factor-at-a-time sweeps around one point, all with the example's seed, some with
+paired values (a force that follows the frequency, passes that follow the speed setting): a
+study plan's [grid] (a full factorial, every specimen its own seed) cannot express them.
 """
 import argparse
-import csv
 import os
 import subprocess
 import sys
@@ -20,6 +24,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+import hmadem_module  # noqa: E402
+
+hmadem = hmadem_module.load()
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SETTLE = ["settle.max_time_s=0.5", "settle.min_time_s=0.05", "settle.kinetic_energy_ratio=1e-4"]
@@ -31,19 +39,21 @@ VIBRATORY = {
                                    "vibratory.record_cycles=3"]) for s in (1, 2, 4, 5)},
     **{f"v_vpm{v}": ("vibratory", [f"vibratory.speed_vpm={v}.0", "vibratory.time_s=0.5",
                                    "vibratory.record_cycles=3"]) for v in (1800, 5400)},
-    # A real eccentric vibrator's force grows as f²: setting 3's 8455 N at 3600 vpm scaled.
+    # A real eccentric vibrator's force grows as f²: setting 3's force (table 5.1, two vibrators:
+    # 8455 N) at 3600 vpm scaled.
     **{f"v_f2_{v}": ("vibratory", [f"vibratory.speed_vpm={v}.0", f"vibratory.vibration_force_N={f}",
                                    "vibratory.time_s=0.5", "vibratory.record_cycles=3"])
-       for v, f in ((1800, 2113.75), (5400, 19023.75))},
+       for v, f in ((v, hmadem.vibration_force_N(3) * (v / 3600) ** 2) for v in (1800, 5400))},
 }
 KNEADING = {
     "k_passes600": ("kneading", ["kneading.plate_pressure_kPa=600.0", "kneading.passes=20"]),
     **{f"k_p{p}": ("kneading", [f"kneading.plate_pressure_kPa={p}.0", "kneading.passes=10"])
        for p in (200, 300, 400, 500)},
-    # Speed settings compared over the same 3 s of kneading at 300 kPa (table 6.1 periods).
+    # Speed settings compared over the same 3 s of kneading at 300 kPa (table 6.1 periods, two
+    # passes a cycle).
     **{f"k_speed{s}": ("kneading", ["kneading.plate_pressure_kPa=300.0", f"kneading.speed_setting={s}",
-                                    f"kneading.passes={int(round(2 * 3.0 / period))}"])
-       for s, period in ((10, 3.0), (20, 1.5), (30, 1.0), (40, 0.75), (50, 0.6))},
+                                    f"kneading.passes={int(round(2 * 3.0 / hmadem.apa_cycle_period_s(s)))}"])
+       for s in (10, 20, 30, 40, 50)},
     **{f"k_width{w}": ("kneading", ["kneading.plate_pressure_kPa=200.0", f"mold.width_mm={w}.0",
                                     "mix.specimen_height_mm=65.0", "kneading.passes=10"])
        for w in (50, 100, 200)},
@@ -54,9 +64,8 @@ def read_curve(out, name):
     path = os.path.join(out, name, "curve.csv")
     if not os.path.isfile(path):
         return None
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else None
+    c = hmadem.read_csv(path)
+    return c if c and len(next(iter(c.values()))) > 0 else None
 
 
 def run_all(hmadem, out, cutoff, runs):

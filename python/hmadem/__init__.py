@@ -19,8 +19,13 @@ import numpy as np
 
 from . import _core
 from ._core import InputError
+from .formulas import (MasterCurve, apa_cycle_period_s, log10_shift_factor, study_cases,
+                       vibration_force_N, voids_geometry, voids_profile_positions)
 
-__all__ = ["InputError", "RunFailed", "Run", "Specimen", "run", "open_run", "mix", "voids", "fit_burgers", "burgers_dynamic_modulus"]
+__all__ = ["InputError", "RunFailed", "Run", "Specimen", "Study", "run", "open_run", "open_study",
+           "read_csv", "read_csv_rows", "read_json", "mix", "voids", "fit_burgers",
+           "burgers_dynamic_modulus", "MasterCurve", "log10_shift_factor", "voids_geometry",
+           "voids_profile_positions", "study_cases", "vibration_force_N", "apa_cycle_period_s"]
 __version__ = _core.version
 commit = _core.commit
 
@@ -142,6 +147,46 @@ def _toml_value(value):
 def open_run(directory):
     """A finished (or stopped) run folder."""
     return Run(directory)
+
+
+def read_csv(path):
+    """A numeric CSV file of the program (curve.csv, specimen.csv, voids.csv's numbers,
+    verify.csv, ...) as a dict of numpy arrays, one per column, by the C++ reader."""
+    return _core.read_csv_columns(os.fspath(path))
+
+
+def read_csv_rows(path):
+    """A CSV file with text cells (study.csv, or any file whose cells must stay as written) as a
+    list of dicts of strings, by the C++ reader of `hmadem report`."""
+    return _core.read_csv_rows(os.fspath(path))
+
+
+def read_json(path):
+    """A JSON file of the program (summary.json, voids.json, fit.json, correlations.json)."""
+    return json.loads(_core.read_json_text(os.fspath(path)))
+
+
+class Study:
+    """A folder written by `hmadem study`: `rows` is study.csv (a list of dicts of strings, one per
+    specimen), `correlations` correlations.json, `plan` the plan's copy (plan.toml), and
+    `specimen(name)` the Run of one specimen."""
+
+    def __init__(self, directory):
+        self.directory = os.fspath(directory)
+        if not os.path.isfile(os.path.join(self.directory, "study.csv")):
+            raise InputError(f"{self.directory}: not a study folder (no study.csv)")
+        self.rows = read_csv_rows(os.path.join(self.directory, "study.csv"))
+        path = os.path.join(self.directory, "correlations.json")
+        self.correlations = read_json(path) if os.path.exists(path) else []
+        self.plan = os.path.join(self.directory, "plan.toml")
+
+    def specimen(self, name):
+        return Run(os.path.join(self.directory, "specimens", name))
+
+
+def open_study(directory):
+    """A finished (or stopped) study folder."""
+    return Study(directory)
 
 
 def run(scenario, out, set=None, threads=1, force=False, strict=False):

@@ -7,35 +7,14 @@ HMADEM_SOURCE_DIR set."""
 import json
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import hmadem
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import small_sgc_scenario, write_superpave_mix  # noqa: E402
-
 BINARY = os.environ["HMADEM_BINARY"]
 SOURCE = os.environ["HMADEM_SOURCE_DIR"]
-
-SCENARIO = small_sgc_scenario(seed=5, gyrations=3, n_ini=1, n_des=2, n_max=3,
-                              snapshot_gyrations=[0, 3])
-
-
-@pytest.fixture(scope="module")
-def scenario(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("scenario")
-    write_superpave_mix(SOURCE, str(folder / "mix.toml"))
-    (folder / "sgc.toml").write_text(SCENARIO)
-    return folder / "sgc.toml"
-
-
-@pytest.fixture(scope="module")
-def python_run(scenario, tmp_path_factory):
-    out = tmp_path_factory.mktemp("runs") / "python"
-    return hmadem.run(scenario, out, set={"sgc.speed_rpm": 30.0}, threads=1)
 
 
 def test_version_is_the_command_lines():

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "hmadem/analysis/heterogeneity_index.hpp"
 #include "hmadem/core/error.hpp"
@@ -75,6 +76,33 @@ void checkAirVoidParameters(const AirVoidParameters& parameters, const std::stri
   requireNonNegative(parameters.ratios.binder_to_coarse, "binder_to_coarse", source);
 }
 
+AirVoidPieces airVoidPieces(const SpecimenBounds& bounds, int layers, int regions) {
+  checkSpecimenBounds(bounds, "");
+  requireAtLeastOne(layers, "layers", "");
+  requireAtLeastOne(regions, "regions", "");
+  const RegionBoundaries boundaries{bounds, regions};
+  const double bottom = bounds.bottom_m;
+  const double thickness = bounds.height_m / layers;
+  AirVoidPieces pieces;
+  pieces.layers.resize(static_cast<std::size_t>(layers));
+  for (int i = 0; i < layers; ++i) {
+    AirVoidPiece& layer = pieces.layers[static_cast<std::size_t>(i)];
+    layer.lower_m = bottom + i * thickness;
+    layer.upper_m = i + 1 == layers ? bounds.top_m() : bottom + (i + 1) * thickness;
+    layer.volume_m3 = bounds.sectionArea_m2() * (layer.upper_m - layer.lower_m);
+  }
+  pieces.regions.resize(static_cast<std::size_t>(regions));
+  for (int k = 0; k < regions; ++k) {
+    AirVoidPiece& region = pieces.regions[static_cast<std::size_t>(k)];
+    region.lower_m = boundaries.halfX(k);
+    region.upper_m = boundaries.halfX(k + 1);
+    region.lower_y_m = boundaries.halfY(k);
+    region.upper_y_m = boundaries.halfY(k + 1);
+    region.volume_m3 = bounds.volume_m3() / regions;
+  }
+  return pieces;
+}
+
 AirVoidDistribution airVoidDistribution(const std::vector<SphereParticle>& particles,
                                         const SpecimenBounds& bounds,
                                         const AirVoidParameters& parameters) {
@@ -90,22 +118,9 @@ AirVoidDistribution airVoidDistribution(const std::vector<SphereParticle>& parti
   AirVoidDistribution result;
   result.volume_m3 = bounds.volume_m3();
   result.particles = particles.size();
-  result.layers.resize(static_cast<std::size_t>(layerCount));
-  for (int i = 0; i < layerCount; ++i) {
-    AirVoidPiece& layer = result.layers[static_cast<std::size_t>(i)];
-    layer.lower_m = bottom + i * thickness;
-    layer.upper_m = i + 1 == layerCount ? top : bottom + (i + 1) * thickness;
-    layer.volume_m3 = bounds.sectionArea_m2() * (layer.upper_m - layer.lower_m);
-  }
-  result.regions.resize(static_cast<std::size_t>(regionCount));
-  for (int k = 0; k < regionCount; ++k) {
-    AirVoidPiece& region = result.regions[static_cast<std::size_t>(k)];
-    region.lower_m = boundaries.halfX(k);
-    region.upper_m = boundaries.halfX(k + 1);
-    region.lower_y_m = boundaries.halfY(k);
-    region.upper_y_m = boundaries.halfY(k + 1);
-    region.volume_m3 = result.volume_m3 / regionCount;
-  }
+  AirVoidPieces pieces = airVoidPieces(bounds, layerCount, regionCount);
+  result.layers = std::move(pieces.layers);
+  result.regions = std::move(pieces.regions);
 
   const QuadratureOptions& options = parameters.quadrature;
   double error = 0.0;

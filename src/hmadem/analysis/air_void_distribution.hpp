@@ -68,6 +68,16 @@ struct AirVoidDistribution {
   double quadrature_error_m3 = 0.0;          // sum of the quadrature's error estimates
 };
 
+// The layers and regions alone (bounds and volumes; no particle volumes, no air voids): M layers of
+// equal thickness bottom to top, K regions of equal area centre to wall (boundary k at
+// sqrt(k/K) of the radius or half-sizes). What airVoidDistribution measures in, and what
+// hmadem.voids_geometry gives Python.
+struct AirVoidPieces {
+  std::vector<AirVoidPiece> layers;   // bottom first
+  std::vector<AirVoidPiece> regions;  // centre first
+};
+AirVoidPieces airVoidPieces(const SpecimenBounds& bounds, int layers, int regions);
+
 // Throws InputError naming the key ("layers", "regions", "fine_to_coarse", "binder_to_coarse").
 void checkAirVoidParameters(const AirVoidParameters& parameters, const std::string& source);
 

@@ -1,0 +1,26 @@
+"""The hmadem Python module for the scripts in this folder (issue 19: one reader of the output
+contract, the formulas from the C++ that owns them). `load()` imports it from PYTHONPATH when it
+is there, else from the newest build of this checkout (build/<preset>/python, made by building the
+hmadem_python_core target, which needs Debian's pybind11-dev)."""
+import glob
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def load():
+    try:
+        import hmadem
+        return hmadem
+    except ImportError:
+        pass
+    found = sorted(glob.glob(os.path.join(ROOT, "build", "*", "python", "hmadem", "_core*.so")),
+                   key=os.path.getmtime)
+    if not found:
+        sys.exit("the hmadem Python module is not built: build the hmadem_python_core target "
+                 "(cmake --build --preset release --target hmadem_python_core; needs pybind11-dev)"
+                 " or put its folder on PYTHONPATH")
+    sys.path.insert(0, os.path.dirname(os.path.dirname(found[-1])))
+    import hmadem
+    return hmadem
