@@ -1,7 +1,8 @@
 """The hmadem Python module for the scripts in this folder (issue 19: one reader of the output
 contract, the formulas from the C++ that owns them). `load()` imports it from PYTHONPATH when it
 is there, else from the newest build of this checkout (build/<preset>/python, made by building the
-hmadem_python_core target, which needs Debian's pybind11-dev)."""
+hmadem_python_core target, which needs Debian's pybind11-dev). The module is built for Debian's
+/usr/bin/python3 (with its numpy): run the scripts with it (their first line names it)."""
 import glob
 import os
 import sys
@@ -22,5 +23,10 @@ def load():
                  "(cmake --build --preset release --target hmadem_python_core; needs pybind11-dev)"
                  " or put its folder on PYTHONPATH")
     sys.path.insert(0, os.path.dirname(os.path.dirname(found[-1])))
-    import hmadem
+    try:
+        import hmadem
+    except ImportError as error:
+        sys.exit(f"cannot import the hmadem Python module of {os.path.dirname(found[-1])} with "
+                 f"{sys.executable} ({error}): run the script with /usr/bin/python3, the "
+                 "interpreter it is built for")
     return hmadem

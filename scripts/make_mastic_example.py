@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes examples/mastic/superpave-mastic-synthetic.csv: SYNTHETIC dynamic modulus data of a
 Superpave mastic in the founding document's test plan (section 3.5: 5, 20, 30 °C; 0.01, 0.1, 0.2,
 0.5, 1, 2.5, 10, 20, 25 Hz), made from stated parameters with 2 % multiplicative Gaussian noise

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures of docs/validation/burgers.md, made by running `hmadem verify-contact`.
 
   scripts/plot_burgers_validation.py [--hmadem PATH] [--out docs/validation] [--work DIR]

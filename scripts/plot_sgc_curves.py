@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Compaction curves of `hmadem run` SGC folders: specimen height and air voids (eq. 4-1 from the
 height, and from particle volumes) against gyrations, one line per folder.
 

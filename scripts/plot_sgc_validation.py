@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures of docs/validation/sgc.md from the output of scripts/sgc_validation.py.
 
     scripts/plot_sgc_validation.py OUT FIGURE_DIR

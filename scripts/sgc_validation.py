@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Runs the Superpave gyratory validation cases of docs/validation/sgc.md and tabulates them.
 
     scripts/sgc_validation.py OUT [--cases convergence,angles,...] [--jobs 2] [--hmadem PATH]
