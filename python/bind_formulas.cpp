@@ -13,6 +13,7 @@
 
 #include "hmadem/analysis/air_void_distribution.hpp"
 #include "hmadem/analysis/specimen_bounds.hpp"
+#include "hmadem/contact/burgers_law.hpp"
 #include "hmadem/control/apa_wheel.hpp"
 #include "hmadem/core/error.hpp"
 #include "hmadem/protocol/vibratory_definition.hpp"
@@ -149,6 +150,29 @@ py::list studyCases(const std::string& planPath) {
   return cases;
 }
 
+// The contact form of a Burgers mastic (table 3.1 units) between two spheres with
+// R_a + R_b = sumRadii_m: the law's parameters times D (appendix A2), normal or shear
+// (divided by 2(1 + ν)), as the contact law applies them.
+py::dict burgersContactElement(double E1, double eta1, double E2, double eta2, double sumRadii_m,
+                               bool shear) {
+  hmadem::BurgersLawParameters p;
+  p.E1_MPa = E1;
+  p.eta1_MPa_s = eta1;
+  p.E2_MPa = E2;
+  p.eta2_MPa_s = eta2;
+  if (!(sumRadii_m > 0.0)) {
+    throw InputError({"", "sum_radii_m", std::nullopt, "> 0"}, "is " + std::to_string(sumRadii_m));
+  }
+  const hmadem::BurgersLaw law(p);
+  const auto e = shear ? law.shearElement(sumRadii_m) : law.normalElement(sumRadii_m);
+  py::dict d;
+  d["Km"] = e.maxwellStiffness;
+  d["Cm"] = e.maxwellViscosity;
+  d["Kk"] = e.kelvinStiffness;
+  d["Ck"] = e.kelvinViscosity;
+  return d;
+}
+
 // F_vib on the vibratory compactor's head at an eccentric setting (table 5.1 × the vibrators),
 // as a [vibratory] table with that setting and no vibration_force_N gets it.
 double vibrationForce_N(int setting, int vibrators) {
@@ -177,6 +201,8 @@ double apaCyclePeriod_s(int setting) {
 void bindFormulas(py::module_& m) {
   m.def("vibration_force_N", &vibrationForce_N, py::arg("eccentric_setting"), py::arg("vibrators"));
   m.def("apa_cycle_period_s", &apaCyclePeriod_s, py::arg("speed_setting"));
+  m.def("burgers_contact_element", &burgersContactElement, py::arg("E1"), py::arg("eta1"),
+        py::arg("E2"), py::arg("eta2"), py::arg("sum_radii_m"), py::arg("shear"));
   m.def("log10_shift_factor", &log10ShiftFactor, py::arg("form"), py::arg("coefficients"),
         py::arg("temperature_C"), py::arg("reference_temperature_C"));
   m.def("master_curve_log10_modulus", &masterCurveLog10Modulus, py::arg("sigmoid"), py::arg("form"),

@@ -26,15 +26,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import hmadem_module  # noqa: E402
 
-DOCUMENT = {"Km": 1.2e8, "Cm": 3e8, "Kk": 1.2e8, "Ck": 3e8}
-# Table 3.1, Superpave, 150 °C: E1 19.960 MPa, η1 1030.856 MPa·s, E2 19.255 MPa, η2 3.717 MPa·s,
-# times D = R_a + R_b = 2.36 mm (appendix A2).
-D = 2.36e-3
-SUPERPAVE = {"Km": 19.960e6 * D, "Cm": 1030.856e6 * D, "Kk": 19.255e6 * D, "Ck": 3.717e6 * D}
 FREQUENCIES = [0.01, 0.1, 0.2, 0.5, 1.0, 2.5, 10.0, 20.0, 25.0]
 
 
 hm = hmadem_module.load()
+
+DOCUMENT = {"Km": 1.2e8, "Cm": 3e8, "Kk": 1.2e8, "Ck": 3e8}
+# Table 3.1, Superpave, 150 °C: E1 19.960 MPa, η1 1030.856 MPa·s, E2 19.255 MPa, η2 3.717 MPa·s,
+# in contact form between two 2.36 mm aggregates (D = R_a + R_b = 2.36 mm, appendix A2) as the
+# contact law makes it.
+D = 2.36e-3
+SUPERPAVE = hm.burgers_contact_element(19.960, 1030.856, 19.255, 3.717, D)
 
 
 def find_hmadem(root):

@@ -19,13 +19,15 @@ import numpy as np
 
 from . import _core
 from ._core import InputError
-from .formulas import (MasterCurve, apa_cycle_period_s, log10_shift_factor, study_cases,
-                       vibration_force_N, voids_geometry, voids_profile_positions)
+from .formulas import (MasterCurve, apa_cycle_period_s, burgers_contact_element,
+                       log10_shift_factor, study_cases, vibration_force_N, voids_geometry,
+                       voids_profile_positions)
 
 __all__ = ["InputError", "RunFailed", "Run", "Specimen", "Study", "run", "open_run", "open_study",
            "read_csv", "read_csv_rows", "read_json", "mix", "voids", "fit_burgers",
            "burgers_dynamic_modulus", "MasterCurve", "log10_shift_factor", "voids_geometry",
-           "voids_profile_positions", "study_cases", "vibration_force_N", "apa_cycle_period_s"]
+           "voids_profile_positions", "study_cases", "vibration_force_N", "apa_cycle_period_s",
+           "burgers_contact_element"]
 __version__ = _core.version
 commit = _core.commit
 

@@ -120,3 +120,11 @@ def vibration_force_N(eccentric_setting=3, vibrators=None):
 def apa_cycle_period_s(speed_setting=30):
     """Seconds per APA cycle (a forward and a backward pass) at speed setting 10…50 (table 6.1)."""
     return _core.apa_cycle_period_s(int(speed_setting))
+
+
+def burgers_contact_element(E1_MPa, eta1_MPa_s, E2_MPa, eta2_MPa_s, sum_radii_m, shear=False):
+    """The contact form of a Burgers mastic (table 3.1 units) between two spheres with
+    R_a + R_b = sum_radii_m, as the contact law applies it: {"Km", "Cm", "Kk", "Ck"} in N/m and
+    N·s/m, the continuum parameters times D (appendix A2); shear=True divides by 2(1 + ν)."""
+    return _core.burgers_contact_element(float(E1_MPa), float(eta1_MPa_s), float(E2_MPa),
+                                         float(eta2_MPa_s), float(sum_radii_m), bool(shear))

@@ -177,3 +177,49 @@ def test_read_csv_rows_keeps_the_text(python_run):
     assert rows == expected
     assert hmadem.read_json(os.path.join(python_run.directory, "summary.json")) == \
         json.load(open(os.path.join(python_run.directory, "summary.json")))
+
+
+SHORT = {"mix.cutoff_mm": 12.5, "settle.max_time_s": 0.05, "settle.min_time_s": 0.01}
+
+
+def test_vibration_force_is_the_vibratory_runs(tmp_path):
+    # A vibratory run of one vibration cycle (about 250 particles, 1 s): summary.json's F_vib.
+    run = hmadem.run(os.path.join(SOURCE, "examples", "vibratory-sma.toml"), tmp_path / "vib",
+                     set={**SHORT, "vibratory.time_s": 0.01, "vibratory.eccentric_setting": 5,
+                          "vibratory.preload_max_time_s": 0.05})
+    v = run.summary["vibratory"]
+    assert v["eccentric_setting"] == 5 and v["vibrators"] == 2
+    assert hmadem.vibration_force_N(5) == v["vibration_force_N"]
+    assert hmadem.vibration_force_N(5, vibrators=1) == v["vibration_force_N"] / 2
+    with pytest.raises(hmadem.InputError) as error:
+        hmadem.vibration_force_N(7)
+    assert error.value.key == "eccentric_setting"
+
+
+def test_apa_cycle_period_is_the_kneading_runs(tmp_path):
+    # A kneading run of one pass at speed setting 50 (about 3 s): summary.json's period.
+    run = hmadem.run(os.path.join(SOURCE, "examples", "kneading-sma.toml"), tmp_path / "knead",
+                     set={**SHORT, "kneading.passes": 1, "kneading.speed_setting": 50})
+    assert hmadem.apa_cycle_period_s(50) == run.summary["kneading"]["cycle_period_s"]
+    assert [hmadem.apa_cycle_period_s(s) for s in (10, 30)] == [3.0, 1.0]
+    with pytest.raises(hmadem.InputError) as error:
+        hmadem.apa_cycle_period_s(25)
+    assert error.value.key == "speed_setting"
+
+
+def test_burgers_contact_element_is_the_laws():
+    # Appendix A2: the contact form is the continuum one (MPa, MPa·s) times D = R_a + R_b; the
+    # shear element divides it by 2(1 + ν), ν = 0.35. Its |E*| over the contact's D is the
+    # material's (eq. 3.16 is linear in the four parameters).
+    D = 2.36e-3
+    n = hmadem.burgers_contact_element(19.960, 1030.856, 19.255, 3.717, D)
+    assert n == pytest.approx({"Km": 19.960e6 * D, "Cm": 1030.856e6 * D, "Kk": 19.255e6 * D,
+                               "Ck": 3.717e6 * D}, rel=1e-15)
+    s = hmadem.burgers_contact_element(19.960, 1030.856, 19.255, 3.717, D, shear=True)
+    for key in n:
+        assert s[key] == pytest.approx(n[key] / 2.7, rel=1e-15)
+    material = hmadem.burgers_dynamic_modulus(19.960, 1030.856, 19.255, 3.717, 1.0)[0]
+    contact = hmadem.burgers_dynamic_modulus(n["Km"], n["Cm"], n["Kk"], n["Ck"], 1.0)[0]
+    assert contact / D == pytest.approx(material * 1e6, rel=1e-12)
+    with pytest.raises(hmadem.InputError):
+        hmadem.burgers_contact_element(-1.0, 1030.856, 19.255, 3.717, D)
