@@ -16,7 +16,7 @@ set_target_properties(hmadem_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OU
 target_link_libraries(hmadem_python_core PRIVATE hmadem_report hmadem_protocol hmadem_study)
 # The pure-Python part of the package sits beside the extension in the build folder, copied again
 # whenever a .py file changes (building hmadem_python_core builds it).
-set(hmadem_python_sources __init__.py formulas.py)
+set(hmadem_python_sources __init__.py formulas.py commands.py)
 set(hmadem_python_copies)
 foreach(file IN LISTS hmadem_python_sources)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hmadem/${file}

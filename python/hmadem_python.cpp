@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <charconv>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,37 @@ py::list readCsvRows(const std::string& path) {
     rows.append(row);
   }
   return rows;
+}
+
+// A CSV file of words and numbers (design.csv, calibration.csv: run names beside numbers) as
+// columns in header order: a column whose every cell is a number or empty (an unknown value) is a
+// numpy array, NaN where empty, parsed as CsvTable parses numbers (std::from_chars); any other
+// column is a list of its strings.
+py::dict readCsvTable(const std::string& path) {
+  const hmadem::io::CsvTextTable table = hmadem::io::readCsvText(path);
+  py::dict columns;
+  for (std::size_t k = 0; k < table.header.size(); ++k) {
+    std::vector<double> values;
+    std::vector<std::string> cells;
+    bool numeric = true;
+    for (const auto& row : table.rows) {
+      const std::string cell = k < row.size() ? row[k] : std::string();
+      cells.push_back(cell);
+      double value = std::numeric_limits<double>::quiet_NaN();
+      if (!cell.empty()) {
+        const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+        numeric = numeric && ec == std::errc() && ptr == cell.data() + cell.size();
+      }
+      values.push_back(value);
+    }
+    if (numeric) {
+      columns[py::str(table.header[k])] =
+          py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+    } else {
+      columns[py::str(table.header[k])] = py::cast(cells);
+    }
+  }
+  return columns;
 }
 
 std::string readJsonText(const std::string& path) {
@@ -166,6 +199,7 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("read_csv_columns", &readCsvColumns, py::arg("path"));
   m.def("read_csv_rows", &readCsvRows, py::arg("path"));
+  m.def("read_csv_table", &readCsvTable, py::arg("path"));
   m.def("read_json_text", &readJsonText, py::arg("path"));
   m.def("read_snapshot_index", &snapshotIndex, py::arg("path"));
   m.def("run_scenario", &runScenario, py::arg("scenario"), py::arg("out"), py::arg("overrides"),

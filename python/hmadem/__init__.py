@@ -7,9 +7,16 @@
     run.specimen.positions_mm                  # specimen.csv: (N, 3) centres, radii, bodies
     run.report()                               # out/report.html, as `hmadem report out`
 
+    hmadem.study("plan.toml", "study", jobs=2).rows             # study.csv
+    hmadem.design("mix.toml", "sgc.toml", [4.5, 5, 5.5], "design").design_binder_pct
+    hmadem.calibrate("sgc.toml", "lab.csv", {"contact.burgers.friction_angle_deg": (10, 40)},
+                     "cal").parameters
+    hmadem.verify_contact("creep", "vc", Km=1.2e8, Cm=3e8, Kk=1.2e8, Ck=3e8).analytic
+
 Every file is read by the same C++ readers the command line uses. Bad input raises
 hmadem.InputError (a ValueError) naming .file, .key, .line and .expected, as the command line
-prints them before it exits with code 2.
+prints them before it exits with code 2. study, design, calibrate and verify_contact run the
+hmadem program (HMADEM_BIN, else the build's app/hmadem, else PATH; see commands.py).
 """
 import json
 import math
@@ -27,17 +34,22 @@ __all__ = ["InputError", "RunFailed", "Run", "Specimen", "Study", "run", "open_r
            "read_csv", "read_csv_rows", "read_json", "mix", "voids", "fit_burgers",
            "burgers_dynamic_modulus", "MasterCurve", "log10_shift_factor", "voids_geometry",
            "voids_profile_positions", "study_cases", "vibration_force_N", "apa_cycle_period_s",
-           "burgers_contact_element"]
+           "burgers_contact_element", "report", "hmadem_executable", "study", "design",
+           "open_design", "Design", "calibrate", "open_calibration", "Calibration",
+           "verify_contact", "open_verify_contact", "ContactVerification", "read_csv_table"]
 __version__ = _core.version
 commit = _core.commit
 
 
 class RunFailed(RuntimeError):
-    """A run that ended with a non-zero exit code: it went unstable (1), or, with strict=True,
-    gave a warning. `.run` is the folder as it was left (everything written is kept)."""
+    """A run or command that ended with a non-zero exit code other than 2: it went unstable (1),
+    or, with strict=True, gave a warning, or some specimens of a study, design or calibration
+    failed. `.run` is the folder as it was left (a Run, Study, Design, ...; None when it cannot be
+    read), everything written is kept."""
 
-    def __init__(self, exit_code, run_):
-        super().__init__(f"hmadem run ended with exit code {exit_code}; see {run_.directory}/log.txt")
+    def __init__(self, exit_code, run_, message=None):
+        super().__init__(message or
+                         f"hmadem run ended with exit code {exit_code}; see {run_.directory}/log.txt")
         self.exit_code = exit_code
         self.run = run_
 
@@ -118,9 +130,7 @@ class Run:
     def report(self, out=None, lab=None, force=False):
         """Writes the HTML page of `hmadem report` (default: report.html in the run folder) and
         returns its path; `lab` is a laboratory curve CSV (gyrations,gmm_pct)."""
-        out = os.fspath(out) if out is not None else self._path("report.html")
-        _core.write_report(self.directory, out, os.fspath(lab) if lab else "", force)
-        return out
+        return report(self.directory, out=out, lab=lab, force=force)
 
     def __repr__(self):
         s = self.summary
@@ -144,6 +154,17 @@ def _toml_value(value):
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     raise InputError(f"--set value {value!r}: expected a bool, number, string or list")
+
+
+def report(directory, out=None, lab=None, force=False):
+    """`hmadem report DIR [-o OUT] [--lab LAB.csv] [--force]` for any folder the commands write
+    (run, study, design, calibration, voids, fit-burgers): writes the self-contained HTML page
+    (default DIR/report.html) and returns its path; `lab` is a laboratory curve CSV
+    (gyrations,gmm_pct) drawn beside a run's."""
+    directory = os.fspath(directory)
+    out = os.fspath(out) if out is not None else os.path.join(directory, "report.html")
+    _core.write_report(directory, out, os.fspath(lab) if lab else "", bool(force))
+    return out
 
 
 def open_run(directory):
@@ -241,3 +262,11 @@ def burgers_dynamic_modulus(E1, eta1, E2, eta2, frequency_Hz):
     (MPa and MPa·s for the mastic; N/m and N·s/m for a contact)."""
     return _core.burgers_dynamic_modulus(float(E1), float(eta1), float(E2), float(eta2),
                                          float(frequency_Hz))
+
+
+# The commands that start child `hmadem run` processes (study, design, calibrate) and
+# verify-contact run through the hmadem executable (commands.py); imported last, as they build on
+# the classes above.
+from .commands import (Calibration, ContactVerification, Design, calibrate, design,  # noqa: E402
+                       hmadem_executable, open_calibration, open_design, open_verify_contact,
+                       read_csv_table, study, verify_contact)
