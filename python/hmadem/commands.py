@@ -48,23 +48,28 @@ def read_csv_table(path):
     return _core.read_csv_table(os.fspath(path))
 
 
+def _error(message, file="", key="", line=None, expected=""):
+    """An hmadem.InputError with the attributes the C++'s carry."""
+    error = InputError(message)
+    error.file, error.key, error.line, error.expected = file, key, line, expected
+    return error
+
+
+_WHERE = re.compile(r"([^ ']+?)(?::(\d+))?: ")
 _KEY = re.compile(r"'([^']+)': ")
-_EXPECTED = re.compile(r" \(expected (.*)\)$")
+_EXPECTED = re.compile(r" \(expected (.*)\)$", re.S)
 
 
 def _input_error(message):
-    """hmadem.InputError of a command's exit-2 message, with the key and expected range the
-    message names (as InputError formats them: FILE[:LINE]: 'KEY': problem (expected RANGE))."""
-    error = InputError(message)
-    key = _KEY.search(message)
+    """hmadem.InputError of a command's exit-2 message, with the file, line, key and expected
+    range read back from it as InputError formats them: [FILE[:LINE]: ]['KEY': ]problem[ (expected
+    RANGE)], FILE being a path without spaces or an option such as --set."""
+    where = _WHERE.match(message)
+    key = _KEY.match(message, where.end() if where else 0)
     expected = _EXPECTED.search(message)
-    error.key = key.group(1) if key else ""
-    error.expected = expected.group(1) if expected else ""
-    where = message[:key.start()].rstrip(": ") if key else ""
-    line = re.search(r":(\d+)$", where)
-    error.line = int(line.group(1)) if line else None
-    error.file = where[:line.start()] if line else where
-    return error
+    return _error(message, file=where.group(1) if where else "", key=key.group(1) if key else "",
+                  line=int(where.group(2)) if where and where.group(2) else None,
+                  expected=expected.group(1) if expected else "")
 
 
 def _message(stderr):
@@ -123,7 +128,7 @@ class Design:
         self.directory = os.fspath(directory)
         path = os.path.join(self.directory, "design.json")
         if not os.path.isfile(path):
-            raise InputError(f"{self.directory}: not a design folder (no design.json)")
+            raise _error(f"{self.directory}: not a design folder (no design.json)", file=path)
         self.json = read_json(path)
         self.rows = self.json["rows"]
         self.design_binder_pct = self.json["design_binder_pct"]
@@ -175,7 +180,8 @@ class Calibration:
         self.directory = os.fspath(directory)
         path = os.path.join(self.directory, "calibration.json")
         if not os.path.isfile(path):
-            raise InputError(f"{self.directory}: not a calibration folder (no calibration.json)")
+            raise _error(f"{self.directory}: not a calibration folder (no calibration.json)",
+                         file=path)
         self.json = read_json(path)
         self.parameters = self.json["parameters"]
         self.uncertainty = self.json["uncertainty"]
@@ -210,7 +216,8 @@ def calibrate(scenario, lab, parameters, out, set=None, rounds=3, jobs=1, resume
     arguments = ["calibrate", os.fspath(scenario), "--lab", os.fspath(lab)]
     for key, bounds in parameters.items():
         if not isinstance(bounds, (tuple, list)) or len(bounds) != 2:
-            raise InputError(f"parameters[{key!r}] = {bounds!r}: expected a range (lo, hi)")
+            raise _error(f"parameters[{key!r}] = {bounds!r}: expected a range (lo, hi)",
+                         key=key, expected="(lo, hi)")
         arguments += ["--parameter", f"{key}={_number(bounds[0])}:{_number(bounds[1])}"]
     arguments += ["--rounds", str(int(rounds))] + _common(out, set, jobs, resume, force)
     return _run_command(arguments, Calibration, os.fspath(out))

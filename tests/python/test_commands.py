@@ -2,9 +2,10 @@
 hmadem program, their folders read back to the numbers the commands wrote, exit code 2 as
 hmadem.InputError naming the file, key and range, any other failure as hmadem.RunFailed.
 
-The scenarios are tests/cli's small ones (tests/support/cli_support.py): a study of 2 specimens of
-the conftest's 3-gyration SGC, design_command.py's gap-graded mix at 6 gyrations and three binder
-contents, calibrate_command.py's at 4 gyrations over one round."""
+The scenarios are tests/cli's small ones (tests/support/cli_support.py): design_command.py's
+gap-graded mix (about 170 particles) at 6 gyrations and three binder contents,
+calibrate_command.py's at 4 gyrations over one round, and a study of 2 specimens of the latter
+(the conftest's superpave-19 cut at 9.5 mm packs denser than its G_mm: its HI are null)."""
 import bisect
 import csv
 import os
@@ -45,8 +46,8 @@ def write_plan(folder, scenario, study_lines="replicates = 1\nseed = 7"):
     return plan
 
 
-def test_study_runs_the_plan_and_returns_its_study(scenario, tmp_path):
-    plan = write_plan(tmp_path, scenario)
+def test_study_runs_the_plan_and_returns_its_study(gap_graded, tmp_path):
+    plan = write_plan(tmp_path, gap_graded / "calibrate.toml")
     result = hmadem.study(plan, tmp_path / "study", jobs=2)
     assert isinstance(result, hmadem.Study) and result.directory == str(tmp_path / "study")
     with open(tmp_path / "study" / "study.csv") as f:
@@ -121,11 +122,14 @@ def test_design_bad_key_is_an_input_error(gap_graded, tmp_path):
     with pytest.raises(hmadem.InputError) as caught:
         hmadem.design(gap_graded / "mix.toml", gap_graded / "design.toml", [4, 5], tmp_path / "d",
                       set={"sgc.gyratons": 3})
-    assert "sgc.gyratons" in str(caught.value)
+    error = caught.value
+    assert error.key == "sgc.gyratons" and error.file == "--set" and "sgc.gyrations" in error.expected
+    assert str(error).startswith("--set: 'sgc.gyratons': unknown key")
     assert not (tmp_path / "d" / "specimens").exists()
     with pytest.raises(hmadem.InputError) as caught:
         hmadem.design(gap_graded / "mix.toml", gap_graded / "design.toml", [4, 16], tmp_path / "e")
-    assert "--binder-pct" in str(caught.value)
+    assert caught.value.file == "--binder-pct" and "(0, 15]" in caught.value.expected
+    assert "16" in str(caught.value)
 
 
 def test_calibrate_returns_what_calibrate_writes(gap_graded, tmp_path):
@@ -160,13 +164,17 @@ def test_calibrate_bad_key_and_range_are_input_errors(gap_graded, tmp_path):
     with pytest.raises(hmadem.InputError) as caught:
         hmadem.calibrate(scenario, tmp_path / "lab.csv", {"contact.burgers.friction_angel_deg": (10, 40)},
                          tmp_path / "a")
-    assert "contact.burgers.friction_angel_deg" in str(caught.value)
+    assert caught.value.key == "contact.burgers.friction_angel_deg"
     with pytest.raises(hmadem.InputError) as caught:
-        hmadem.calibrate(scenario, tmp_path / "lab.csv", {KEY: (40, 10)}, tmp_path / "b")
-    assert "--parameter" in str(caught.value)
-    with pytest.raises(hmadem.InputError):
-        hmadem.calibrate(scenario, tmp_path / "lab.csv", {KEY: 10}, tmp_path / "c")
-    assert not any((tmp_path / name / "specimens").exists() for name in "abc")
+        hmadem.calibrate(scenario, tmp_path / "lab.csv", {KEY: (10, 95)}, tmp_path / "b")
+    assert caught.value.key == KEY and caught.value.expected == "in [0, 90)" and "95" in str(caught.value)
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.calibrate(scenario, tmp_path / "lab.csv", {KEY: (40, 10)}, tmp_path / "c")
+    assert caught.value.file == "--parameter" and "LO < HI" in caught.value.expected
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.calibrate(scenario, tmp_path / "lab.csv", {KEY: 10}, tmp_path / "d")
+    assert caught.value.key == KEY
+    assert not any((tmp_path / name / "specimens").exists() for name in "abcd")
 
 
 def test_verify_contact_creep_is_eq_3_5(tmp_path):
