@@ -55,28 +55,31 @@ def _error(message, file="", key="", line=None, expected=""):
     return error
 
 
-_WHERE = re.compile(r"([^ ']+?)(?::(\d+))?: ")
-_KEY = re.compile(r"'([^']+)': ")
+_WHERE_KEY = re.compile(r"(?:(.*?)(?::(\d+))?: )?'([^']+)': ")  # [FILE[:LINE]: ]'KEY': problem
+_WHERE = re.compile(r"([^ ']+?)(?::(\d+))?: ")  # FILE[:LINE]: problem, FILE without spaces
 _EXPECTED = re.compile(r" \(expected (.*)\)$", re.S)
 
 
 def _input_error(message):
     """hmadem.InputError of a command's exit-2 message, with the file, line, key and expected
     range read back from it as InputError formats them: [FILE[:LINE]: ]['KEY': ]problem[ (expected
-    RANGE)], FILE being a path without spaces or an option such as --set."""
-    where = _WHERE.match(message)
-    key = _KEY.match(message, where.end() if where else 0)
+    RANGE)]; FILE may be an option such as --set, and without a KEY it is read only when it has
+    no spaces."""
+    where = _WHERE_KEY.match(message) or _WHERE.match(message)
     expected = _EXPECTED.search(message)
-    return _error(message, file=where.group(1) if where else "", key=key.group(1) if key else "",
+    return _error(message, file=(where.group(1) or "") if where else "",
+                  key=where.group(3) if where and where.re is _WHERE_KEY else "",
                   line=int(where.group(2)) if where and where.group(2) else None,
                   expected=expected.group(1) if expected else "")
 
 
 def _message(stderr):
-    lines = [ln for ln in stderr.splitlines()
-             if ln.strip() and ln.strip() != "Run with --help for more information."]
-    return "\n".join(ln[len("hmadem: error: "):] if ln.startswith("hmadem: error: ") else ln
-                     for ln in lines)
+    """The command's error line(s) without their `hmadem: error: ` prefix; without one (a command
+    line CLI11 refused, an internal failure), whatever it wrote but CLI11's --help hint."""
+    prefix = "hmadem: error: "
+    errors = [ln[len(prefix):] for ln in stderr.splitlines() if ln.startswith(prefix)]
+    return "\n".join(errors or [ln for ln in stderr.splitlines() if ln.strip() and
+                                 ln.strip() != "Run with --help for more information."])
 
 
 def _run_command(arguments, opener, directory):

@@ -81,7 +81,7 @@ def test_a_bad_plan_key_is_an_input_error_naming_file_key_and_range(scenario, tm
     assert caught.value.key == "study.replicats" and "study.replicates" in caught.value.expected
 
 
-def test_another_exit_code_is_run_failed_with_the_message(scenario, tmp_path, monkeypatch):
+def test_exit_codes_of_the_program_become_exceptions(scenario, tmp_path, monkeypatch):
     fake = tmp_path / "hmadem"
     fake.write_text("#!/bin/sh\necho 'hmadem: internal failure: disk on fire' >&2\nexit 1\n")
     fake.chmod(0o755)
@@ -91,6 +91,15 @@ def test_another_exit_code_is_run_failed_with_the_message(scenario, tmp_path, mo
         hmadem.study(write_plan(tmp_path, scenario), tmp_path / "study")
     assert caught.value.exit_code == 1 and "disk on fire" in str(caught.value)
     assert caught.value.run is None  # nothing was written
+    # Exit 2: the error line alone, a warning before it left out, parsed as InputError formats it.
+    fake.write_text("#!/bin/sh\necho 'hmadem: warning: settle did not reach' >&2\n"
+                    "echo \"hmadem: error: /a b/plan.toml:7: 'study.seed': too big (expected in [0, 9])\" >&2\n"
+                    "exit 2\n")
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.study(write_plan(tmp_path, scenario), tmp_path / "study")
+    error = caught.value
+    assert str(error) == "/a b/plan.toml:7: 'study.seed': too big (expected in [0, 9])"
+    assert (error.key, error.expected, error.line) == ("study.seed", "in [0, 9]", 7)
     monkeypatch.setenv("HMADEM_BIN", str(tmp_path / "none"))
     with pytest.raises(FileNotFoundError, match="HMADEM_BIN"):
         hmadem.hmadem_executable()
