@@ -66,6 +66,17 @@ def test_study_runs_the_plan_and_returns_its_study(gap_graded, tmp_path):
     assert again.rows == result.rows
 
 
+def test_a_study_of_specimens_without_an_hi(scenario, tmp_path):
+    # The conftest's specimens pack denser than their G_mm: voids.json's HI is null (eq. 7.1 is
+    # undefined); the study keeps them done, its HI cells empty and its correlations without them.
+    result = hmadem.study(write_plan(tmp_path, scenario), tmp_path / "study", jobs=2)
+    assert [row["status"] for row in result.rows] == ["done", "done"]
+    for row in result.rows:
+        voids = hmadem.read_json(os.path.join(result.specimen(row["specimen"]).directory, "voids.json"))
+        assert voids["hi_vertical"] is None and row["hi_vertical"] == "" and row["hi_lateral"] == ""
+    assert [group["n"] for group in result.correlations] == [0]
+
+
 def test_a_bad_plan_key_is_an_input_error_naming_file_key_and_range(scenario, tmp_path):
     plan = write_plan(tmp_path, scenario, "replicates = 0")
     with pytest.raises(hmadem.InputError) as caught:

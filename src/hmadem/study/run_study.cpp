@@ -2,8 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <thread>
 
@@ -24,6 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// A number of voids.json, NaN (printed "nan") where it is null: an HI eq. 7.1 leaves undefined.
+double orNaN(const nlohmann::json& value) {
+  return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
 
 void writeText(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");
@@ -65,8 +72,13 @@ void aggregate(const StudyPlan& plan, const std::vector<SpecimenSpec>& specimens
       row.status = "done";
       row.voids = io::readJsonFile((folder / io::kVoidsJson).string());
       row.summary = io::readJsonFile((folder / io::kSummaryJson).string());
-      outcomes.push_back({spec.row->id, spec.codes, (*row.voids)["hi_vertical"].get<double>(),
-                          (*row.voids)["hi_lateral"].get<double>()});
+      // An HI that voids.json leaves null (eq. 7.1 is undefined where the mean air voids are not
+      // positive) keeps the specimen out of the correlations; study.csv leaves its cells empty.
+      const auto& v = *row.voids;
+      if (v["hi_vertical"].is_number() && v["hi_lateral"].is_number()) {
+        outcomes.push_back({spec.row->id, spec.codes, v["hi_vertical"].get<double>(),
+                            v["hi_lateral"].get<double>()});
+      }
     } else if (fs::exists(specimenTmpDir(dir, spec))) {
       row.status = "failed";
     }
@@ -77,9 +89,16 @@ void aggregate(const StudyPlan& plan, const std::vector<SpecimenSpec>& specimens
   io::writeJsonFile((fs::path(dir) / "correlations.json").string(), correlationsJson(reports));
   writeText((fs::path(dir) / "correlations.csv").string(), correlationsCsv(reports));
   writeText((fs::path(dir) / "correlations.md").string(), correlationsMarkdown(reports));
+  const auto done =
+      std::count_if(rows.begin(), rows.end(), [](const StudyRow& r) { return r.status == "done"; });
   fmt::print(
-      "study: {} of {} specimens done; wrote {}/study.csv and correlations.{{csv,json,md}}\n",
-      outcomes.size(), specimens.size(), dir);
+      "study: {} of {} specimens done{}; wrote {}/study.csv and correlations.{{csv,json,md}}\n",
+      done, specimens.size(),
+      static_cast<std::size_t>(done) == outcomes.size()
+          ? std::string()
+          : fmt::format(" ({} without an HI, left out of the correlations)",
+                        static_cast<std::size_t>(done) - outcomes.size()),
+      dir);
   std::fflush(stdout);
 }
 
@@ -167,8 +186,8 @@ int runStudy(const StudyOptions& options) {
               "study: {}[{}/{}] {} done in {:.0f} s: air voids {:.2f} % at cycle {}, HI vertical "
               "{:.4f}, lateral {:.4f}; ETA {:.0f} s\n",
               who, finished, pending.size(), r.spec->name, r.wall_seconds,
-              v["air_voids_pct"].get<double>(), v["cycle"].get<double>(),
-              v["hi_vertical"].get<double>(), v["hi_lateral"].get<double>(), eta);
+              v["air_voids_pct"].get<double>(), v["cycle"].get<double>(), orNaN(v["hi_vertical"]),
+              orNaN(v["hi_lateral"]), eta);
         } else {
           ++failed;
           fmt::print("study: {}[{}/{}] {} FAILED (exit {}): {}; log {}/logs/{}.txt\n", who,
