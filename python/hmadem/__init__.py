@@ -36,7 +36,8 @@ __all__ = ["InputError", "RunFailed", "Run", "Specimen", "Study", "run", "open_r
            "voids_profile_positions", "study_cases", "vibration_force_N", "apa_cycle_period_s",
            "burgers_contact_element", "report", "hmadem_executable", "study", "design",
            "open_design", "Design", "calibrate", "open_calibration", "Calibration",
-           "verify_contact", "open_verify_contact", "ContactVerification", "read_csv_table"]
+           "verify_contact", "open_verify_contact", "ContactVerification", "read_csv_table",
+           "specimen_voids"]
 __version__ = _core.version
 commit = _core.commit
 
@@ -269,4 +270,4 @@ def burgers_dynamic_modulus(E1, eta1, E2, eta2, frequency_Hz):
 # the classes above.
 from .commands import (Calibration, ContactVerification, Design, calibrate, design,  # noqa: E402
                        hmadem_executable, open_calibration, open_design, open_verify_contact,
-                       read_csv_table, study, verify_contact)
+                       read_csv_table, specimen_voids, study, verify_contact)

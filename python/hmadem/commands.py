@@ -19,7 +19,7 @@ from . import InputError, Run, RunFailed, Study, _toml_value, read_csv, read_jso
 
 __all__ = ["hmadem_executable", "study", "design", "open_design", "Design", "calibrate",
            "open_calibration", "Calibration", "verify_contact", "open_verify_contact",
-           "ContactVerification", "read_csv_table"]
+           "ContactVerification", "read_csv_table", "specimen_voids"]
 
 
 def hmadem_executable():
@@ -224,6 +224,27 @@ def calibrate(scenario, lab, parameters, out, set=None, rounds=3, jobs=1, resume
         arguments += ["--parameter", f"{key}={_number(bounds[0])}:{_number(bounds[1])}"]
     arguments += ["--rounds", str(int(rounds))] + _common(out, set, jobs, resume, force)
     return _run_command(arguments, Calibration, os.fspath(out))
+
+
+def specimen_voids(specimen, out, height_mm, diameter_mm=None, width_mm=None, length_mm=None,
+                   bottom_mm=None, fine_to_coarse=None, binder_to_coarse=None, layers=10,
+                   regions=6, force=False):
+    """`hmadem voids --specimen CSV -o OUT --height-mm H (--diameter-mm D | --width-mm W
+    --length-mm L) [--bottom-mm B] [--fine-to-coarse F] [--binder-to-coarse B] ...`: air voids
+    of a bare specimen CSV (x_mm, y_mm, z_mm, radius_mm, body) in bounds given here; writes
+    voids.json, voids.csv and voids.svg into `out` and returns voids.json as a dict. (A run
+    folder's specimen: hmadem.voids.)"""
+    arguments = ["voids", "--specimen", os.fspath(specimen), "-o", os.fspath(out)]
+    for flag, value in [("--height-mm", height_mm), ("--diameter-mm", diameter_mm),
+                        ("--width-mm", width_mm), ("--length-mm", length_mm),
+                        ("--bottom-mm", bottom_mm), ("--fine-to-coarse", fine_to_coarse),
+                        ("--binder-to-coarse", binder_to_coarse)]:
+        if value is not None:
+            arguments += [flag, _number(value)]
+    arguments += ["--layers", str(int(layers)), "--regions", str(int(regions))]
+    arguments += ["--force"] if force else []
+    return _run_command(arguments, lambda d: read_json(os.path.join(d, "voids.json")),
+                        os.fspath(out))
 
 
 class ContactVerification:

@@ -221,3 +221,21 @@ def test_verify_contact_creep_is_eq_3_5(tmp_path):
     again = hmadem.verify_contact("creep", tmp_path / "creep", Km=Km, Cm=Cm, Kk=Kk, Ck=Ck,
                                   force=F, duration=1.0, overwrite=True)
     assert again.time_s[-1] == pytest.approx(1.0, rel=1e-2)
+
+
+def test_specimen_voids_is_the_run_folders_voids_in_the_same_bounds(python_run, tmp_path):
+    import shutil
+    copy = tmp_path / "run"
+    shutil.copytree(python_run.directory, copy)
+    of_run = hmadem.voids(copy, layers=4, regions=3, force=True)
+    spec = of_run["specimen"]
+    bare = hmadem.specimen_voids(copy / "specimen.csv", tmp_path / "bare", height_mm=spec["height_mm"],
+                                 diameter_mm=python_run.summary["specimen"]["diameter_mm"],
+                                 bottom_mm=spec["bottom_mm"], fine_to_coarse=of_run["fine_to_coarse"],
+                                 binder_to_coarse=of_run["binder_to_coarse"], layers=4, regions=3)
+    for key in ["air_voids_pct", "vertical_pct", "lateral_pct", "particles_inside"]:
+        assert bare[key] == pytest.approx(of_run[key], rel=1e-12), key
+    assert bare["specimen_csv"] == str(copy / "specimen.csv") and of_run["fine_to_coarse"] > 0
+    with pytest.raises(hmadem.InputError) as caught:
+        hmadem.specimen_voids(copy / "specimen.csv", tmp_path / "bad", height_mm=30.0)
+    assert caught.value.key == "--diameter-mm" and "--width-mm" in caught.value.expected
