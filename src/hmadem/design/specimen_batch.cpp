@@ -20,14 +20,10 @@ void finishSpecimen(study::SpecimenRunResult& r, const BatchSettings& settings) 
   if (r.exitCode != 0) return;
   const std::string tmp = study::specimenTmpDir(settings.dir, *r.spec);
   try {
-    const auto summary = io::readJsonFile(io::runFile(tmp, io::kSummaryJson));
-    if (summary.value("status", "") != "done") {
-      r.exitCode = 1;
-      r.message = "summary.json status is " + summary.value("status", std::string("missing"));
-      return;
-    }
+    const std::optional<nlohmann::json> summary = study::finishedSummary(r, tmp);
+    if (!summary) return;
     for (const char* key : {"n_ini", "n_des", "n_max"}) {
-      if (!summary.contains(key) || !summary[key].is_object()) {
+      if (!summary->contains(key) || !(*summary)[key].is_object()) {
         r.exitCode = 1;
         r.message = std::string("summary.json has no ") + key + " (the run stopped before it)";
         return;

@@ -46,12 +46,7 @@ void finishSpecimen(SpecimenRunResult& r, const StudyPlan& plan, const std::stri
   const std::string tmp = specimenTmpDir(dir, spec);
   if (r.exitCode != 0) return;
   try {
-    const auto summary = io::readJsonFile(io::runFile(tmp, io::kSummaryJson));
-    if (summary.value("status", "") != "done") {
-      r.exitCode = 1;
-      r.message = "summary.json status is " + summary.value("status", std::string("missing"));
-      return;
-    }
+    if (!finishedSummary(r, tmp)) return;
     const TakenSpecimen taken = takeSpecimen(tmp, plan);
     io::writeJsonFile(io::runFile(tmp, io::kVoidsJson), takenJson(taken, plan));
     fs::rename(tmp, specimenDir(dir, spec));

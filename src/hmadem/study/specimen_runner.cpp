@@ -13,6 +13,7 @@
 #include "hmadem/io/checkpoint.hpp"
 #include "hmadem/io/folder_lock.hpp"
 #include "hmadem/io/run_folder.hpp"
+#include "hmadem/io/summary_json.hpp"
 #include "hmadem/study/child_process.hpp"
 
 namespace hmadem::study {
@@ -47,6 +48,14 @@ std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::strin
     args.push_back(o);
   }
   return args;
+}
+
+std::optional<nlohmann::json> finishedSummary(SpecimenRunResult& r, const std::string& runDir) {
+  nlohmann::json summary = io::readJsonFile(io::runFile(runDir, io::kSummaryJson));
+  if (summary.value("status", "") == "done") return summary;
+  r.exitCode = 1;
+  r.message = "summary.json status is " + summary.value("status", std::string("missing"));
+  return std::nullopt;
 }
 
 bool canResume(const std::string& runDir) {

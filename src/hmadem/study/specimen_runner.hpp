@@ -5,7 +5,10 @@
 // voids.json is renamed to specimens/<name>, so an interrupted study never leaves a half-written
 // specimen that looks finished.
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +40,11 @@ std::string specimenTmpDir(const std::string& studyDir, const SpecimenSpec& spec
 // goes on from the checkpoint in `outputDir`.
 std::vector<std::string> runArguments(const SpecimenSpec& spec, const std::string& outputDir,
                                       bool resume = false);
+
+// The summary.json of a run that ended with exit 0 in `runDir` when its status is "done";
+// otherwise nullopt, with r.exitCode = 1 and r.message saying the status. Throws as
+// io::readJsonFile does.
+std::optional<nlohmann::json> finishedSummary(SpecimenRunResult& r, const std::string& runDir);
 
 // Whether `runDir` holds a checkpoint a resume can go on from (whole, of this format).
 bool canResume(const std::string& runDir);
