@@ -20,7 +20,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from cli_support import (Checks, run_command, small_settle_scenario,  # noqa: E402
-                         small_sgc_scenario, write, write_superpave_mix)
+                         small_sgc_scenario, TIME_FACTOR, write, write_superpave_mix)
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_resume")
@@ -52,7 +52,7 @@ def start(scenario, out, *extra):
 
 def kill_when(process, out, ready, what):
     """SIGKILL once `ready()` holds and a checkpoint exists; False when the run ended first."""
-    deadline = time.time() + 120
+    deadline = time.time() + 300 * TIME_FACTOR
     while time.time() < deadline:
         if process.poll() is not None:
             check(False, f"{what}: the run ended before the kill point ({process.returncode})")
@@ -63,7 +63,7 @@ def kill_when(process, out, ready, what):
             return True
         time.sleep(0.005)
     process.kill()
-    check(False, f"{what}: the kill point was not reached in 120 s")
+    check(False, f"{what}: the kill point was not reached in {300 * TIME_FACTOR:g} s")
     return False
 
 
@@ -102,7 +102,7 @@ def kill_and_resume(scenario, out, points, what):
         if not kill_when(process, out, ready, f"{what}, {name}"):
             return False
         process = start(scenario, out, "--resume")
-    _, err = process.communicate(timeout=300)
+    _, err = process.communicate(timeout=300 * TIME_FACTOR)
     check(process.returncode == 0, f"{what}: the last resume ends with 0 ({process.returncode}: {err})")
     with open(os.path.join(out, "log.txt")) as f:
         log = f.read()

@@ -30,6 +30,11 @@ def write(name, text):
     return name
 
 
+# How much slower than a release build the program under test runs: scripts/test --sanitize sets
+# HMADEM_TEST_TIME_FACTOR for its ASan build; the tests' own waiting limits are multiplied by it.
+TIME_FACTOR = float(__import__("os").environ.get("HMADEM_TEST_TIME_FACTOR", "1"))
+
+
 def run_command(*args, env=None, timeout=600):
     return subprocess.run([*args], capture_output=True, text=True, timeout=timeout, env=env)
 
