@@ -8,8 +8,12 @@
 - a file system that fills up (a tmpfs of a few hundred kilobytes, mounted in a user and mount
   namespace of this test's own, `unshare -Urm`): exit 1 naming "No space left on device", the
   previous checkpoint whole, every curve row whole, and `--resume` once the file system is made
-  larger ends with the same files as the run never stopped. Where the kernel refuses the
-  namespace (some containers), that part says "skipped" and the rest still runs."""
+  larger ends with the same files as the run never stopped;
+- folders that cannot be written (the same tmpfs remounted read-only: tests run as root, for whom
+  permission bits forbid nothing): `--resume` of the stopped run before there is room, `-o` a new
+  folder and `-o` an empty one each exit 2 before any work, naming the folder and "Read-only
+  file system", and nothing is written or changed. Where the kernel refuses the namespace (some containers), that part says "skipped" and
+  the rest still runs."""
 import os
 import shutil
 import subprocess
@@ -28,6 +32,17 @@ def same_files(check, ref, other, what):
     for name in COMPARED:
         with open(os.path.join(ref, name), "rb") as a, open(os.path.join(other, name), "rb") as b:
             check(a.read() == b.read(), f"{what}: {name} identical to the run never stopped")
+
+
+def folder_bytes(folder):
+    """{relative path: bytes} of every file under `folder`."""
+    files = {}
+    for d, _, names in os.walk(folder):
+        for n in names:
+            path = os.path.join(d, n)
+            with open(path, "rb") as f:
+                files[os.path.relpath(path, folder)] = f.read()
+    return files
 
 
 def rows_whole(check, path, what):
@@ -70,12 +85,38 @@ def full_disk(hmadem, scenario, ref, size):
     check("internal failure" not in r.stderr, "no internal failure")
     check(os.path.isfile("fs/out/checkpoint.bin"), "the previous checkpoint is kept")
     rows_whole(check, "fs/out/curve.csv", "full file system")
-    subprocess.run(["mount", "-o", "remount,size=64m", "fs"], check=True)
+    # Read-only before there is room: the stopped run cannot be resumed there, and is not touched.
+    stopped = folder_bytes("fs/out")
+    subprocess.run(["mount", "-o", "remount,ro", "fs"], check=True)
+    read_only_refused(check, hmadem, scenario, "fs/out",
+                      ["--resume", "--set", FAST, "--set", LONGER], "fs/out")
+    check(folder_bytes("fs/out") == stopped, "read-only: the stopped run's files untouched")
+    subprocess.run(["mount", "-o", "remount,rw,size=64m", "fs"], check=True)
     r = run_command(hmadem, "run", scenario, "-o", "fs/out", "--resume", "--threads", "1", "--set",
                     FAST, "--set", LONGER)
     check(r.returncode == 0, f"--resume with room ends with 0 ({r.stderr.strip()[-300:]})")
     same_files(check, ref, "fs/out", "full file system, resumed")
+    read_only(check, hmadem, scenario)
     check.finish()
+
+
+def read_only_refused(check, hmadem, scenario, out, extra, says):
+    r = subprocess.run([hmadem, "run", scenario, "-o", out, "--threads", "1", *extra],
+                       capture_output=True, text=True)
+    what = f"read-only -o {out} {' '.join(extra)}".strip()
+    check(r.returncode == 2, f"{what}: exit code 2 ({r.returncode}: {r.stderr[-300:]})")
+    check("Read-only file system" in r.stderr and says in r.stderr,
+          f"{what}: the message names the folder and the cause ({r.stderr.strip()[-300:]})")
+
+
+def read_only(check, hmadem, scenario):
+    """The file system remounted read-only once more: a new folder and an empty one cannot be
+    written. Exit 2 before any work, naming the folder, and nothing written."""
+    os.makedirs("fs/empty", exist_ok=True)
+    subprocess.run(["mount", "-o", "remount,ro", "fs"], check=True)
+    read_only_refused(check, hmadem, scenario, "fs/new", [], "cannot create output folder")
+    read_only_refused(check, hmadem, scenario, "fs/empty", [], "cannot create the lock file")
+    check(os.listdir("fs/empty") == [], "read-only: nothing written into the empty folder")
 
 
 def main():
