@@ -36,7 +36,9 @@ TIME_FACTOR = float(__import__("os").environ.get("HMADEM_TEST_TIME_FACTOR", "1")
 
 
 def run_command(*args, env=None, timeout=600):
-    return subprocess.run([*args], capture_output=True, text=True, timeout=timeout, env=env)
+    """Runs a command to its end; `timeout` seconds (times TIME_FACTOR) at most."""
+    return subprocess.run([*args], capture_output=True, text=True, timeout=timeout * TIME_FACTOR,
+                          env=env)
 
 
 def write_superpave_mix(source, path="mix.toml", cutoff_mm=9.5, diameter_mm=100.0, height_mm=60.0):

@@ -13,12 +13,55 @@
 #include <mpi.h>
 #endif
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HMADEM_LEAK_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(HMADEM_LEAK_SANITIZER)
+#define HMADEM_LEAK_SANITIZER 1
+#endif
+#ifdef HMADEM_LEAK_SANITIZER
+#include <dlfcn.h>
+#include <link.h>
+#include <sanitizer/lsan_interface.h>
+
+#include <cstring>
+#endif
+
 namespace hmadem::study {
 namespace {
 
 // Open MPI's mpirun (and PMIx/PMI launchers) set these in every process they start.
 bool launchedByMpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
+}
+
+// Open MPI 4.1 keeps blocks it allocates in MPI_Init and MPI_Finalize until the process ends, some
+// from plugins it has unloaded by then, and LeakSanitizer reports them as leaks of this program
+// (the sanitizer suite, docs/validation/reliability.md); a collective's first call allocates
+// such blocks too. Under the sanitizer, the allocations made inside this file's MPI calls on this
+// thread are not counted; everything else still is.
+// Its progress thread allocates too, out of reach of a per-thread disabler, from a plugin it
+// unloads at MPI_Finalize; LeakSanitizer then cannot name the module. keepMpiPluginsLoaded marks
+// the loaded Open MPI plugins as never unloaded, so that such a report names its plugin and the
+// suppression of scripts/test (tests/support/lsan-suppressions.txt: libpmix) applies.
+struct MpiRuntimeAllocations {
+#ifdef HMADEM_LEAK_SANITIZER
+  __lsan::ScopedDisabler notCounted;
+#endif
+};
+
+void keepMpiPluginsLoaded() {
+#ifdef HMADEM_LEAK_SANITIZER
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        if (info->dlpi_name != nullptr && std::strstr(info->dlpi_name, "/openmpi/") != nullptr)
+          dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+#endif
 }
 
 }  // namespace
@@ -34,7 +77,11 @@ bool mpiAvailable() {
 RankGroup::RankGroup() {
 #ifdef HMADEM_HAVE_MPI
   if (!launchedByMpirun()) return;
-  MPI_Init(nullptr, nullptr);
+  {
+    [[maybe_unused]] const MpiRuntimeAllocations runtime;
+    MPI_Init(nullptr, nullptr);
+  }
+  keepMpiPluginsLoaded();
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   mpi_ = true;
@@ -45,13 +92,17 @@ RankGroup::RankGroup() {
 
 RankGroup::~RankGroup() {
 #ifdef HMADEM_HAVE_MPI
-  if (mpi_) MPI_Finalize();
+  if (!mpi_) return;
+  [[maybe_unused]] const MpiRuntimeAllocations runtime;
+  MPI_Finalize();
 #endif
 }
 
 void RankGroup::barrier() const {
 #ifdef HMADEM_HAVE_MPI
-  if (mpi_) MPI_Barrier(MPI_COMM_WORLD);
+  if (!mpi_) return;
+  [[maybe_unused]] const MpiRuntimeAllocations runtime;
+  MPI_Barrier(MPI_COMM_WORLD);
 #endif
 }
 
@@ -59,10 +110,16 @@ std::string RankGroup::broadcast(const std::string& text) const {
 #ifdef HMADEM_HAVE_MPI
   if (!mpi_) return text;
   int length = static_cast<int>(text.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
   std::vector<char> buffer(text.begin(), text.end());
+  {
+    [[maybe_unused]] const MpiRuntimeAllocations runtime;
+    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  }
   buffer.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(buffer.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  {
+    [[maybe_unused]] const MpiRuntimeAllocations runtime;
+    MPI_Bcast(buffer.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  }
   return std::string(buffer.begin(), buffer.end());
 #else
   return text;
