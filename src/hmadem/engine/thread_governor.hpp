@@ -5,9 +5,11 @@
 // particle gathers its forces in a fixed order), so the choice changes only the wall time.
 //
 // It times the steps (rebuild steps left out: they are long and irregular) in windows, and now and
-// then runs a short window with the other count; the faster count stays. A probe that loses waits
-// twice as long before the next one (up to kMaxPeriod steps), so a count 20× slower costs a few
-// percent at most.
+// then runs a short window with the other count. A probe that wins is confirmed by one more window
+// of the current count: the count changes only when the probe beat the windows both before and
+// after it by kMargin (one window hit by a descheduled thread on an idle machine once sent it to
+// one thread for hundreds of steps: bench/RESULTS.md). A probe that loses waits twice as long
+// before the next one (up to kMaxPeriod steps), so a count 20× slower costs a few percent at most.
 
 #include <chrono>
 #include <cstdint>
@@ -19,6 +21,7 @@ class ThreadGovernor {
   static constexpr int kWindow = 16;        // steps timed per window
   static constexpr int kFirstPeriod = 256;  // steps between probes after a change
   static constexpr int kMaxPeriod = 8192;   // longest wait between probes
+  static constexpr double kMargin = 0.9;  // a probe wins when its mean is below 0.9 × the other's
 
   void setEnabled(bool enabled) { enabled_ = enabled; }
   bool enabled() const { return enabled_; }
@@ -27,6 +30,8 @@ class ThreadGovernor {
   void beginStep();
   // Stops the clock; a step that rebuilt the neighbour list is not counted.
   void endStep(bool rebuilt);
+  // endStep with the step's wall time given (s): the rule itself, for tests.
+  void account(double seconds, bool rebuilt);
 
   // The count this step used and the count the user asked for.
   int threads() const { return current_; }
@@ -41,8 +46,10 @@ class ThreadGovernor {
   int requested_ = 0;  // omp_get_max_threads() outside the steps: the caller's count
   int current_ = 0;    // count of this step
   int chosen_ = 0;     // the count currently preferred
-  bool probing_ = false;
-  double chosenMean_ = 0.0;  // mean step time of the last window of the chosen count (s)
+  enum class Window { chosen, probe, confirm };
+  Window window_ = Window::chosen;  // what the window being timed runs
+  double chosenMean_ = 0.0;         // mean step time of the last window of the chosen count (s)
+  double probeMean_ = 0.0;          // the winning probe's mean, while its confirmation runs (s)
   double windowSum_ = 0.0;
   int windowSteps_ = 0;
   std::int64_t untilProbe_ = kFirstPeriod;
