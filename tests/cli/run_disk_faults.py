@@ -21,7 +21,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, small_settle_scenario, write  # noqa: E402
+from cli_support import (Checks, folder_state, run_command, small_settle_scenario,  # noqa: E402
+                         write)
 
 FAST = "output.checkpoint_interval_s=0.02"
 LONGER = "settle.max_time_s=1.0"  # long enough to be caught running
@@ -32,17 +33,6 @@ def same_files(check, ref, other, what):
     for name in COMPARED:
         with open(os.path.join(ref, name), "rb") as a, open(os.path.join(other, name), "rb") as b:
             check(a.read() == b.read(), f"{what}: {name} identical to the run never stopped")
-
-
-def folder_bytes(folder):
-    """{relative path: bytes} of every file under `folder`."""
-    files = {}
-    for d, _, names in os.walk(folder):
-        for n in names:
-            path = os.path.join(d, n)
-            with open(path, "rb") as f:
-                files[os.path.relpath(path, folder)] = f.read()
-    return files
 
 
 def rows_whole(check, path, what):
@@ -86,11 +76,11 @@ def full_disk(hmadem, scenario, ref, size):
     check(os.path.isfile("fs/out/checkpoint.bin"), "the previous checkpoint is kept")
     rows_whole(check, "fs/out/curve.csv", "full file system")
     # Read-only before there is room: the stopped run cannot be resumed there, and is not touched.
-    stopped = folder_bytes("fs/out")
+    stopped = folder_state("fs/out")
     subprocess.run(["mount", "-o", "remount,ro", "fs"], check=True)
     read_only_refused(check, hmadem, scenario, "fs/out",
                       ["--resume", "--set", FAST, "--set", LONGER], "fs/out")
-    check(folder_bytes("fs/out") == stopped, "read-only: the stopped run's files untouched")
+    check(folder_state("fs/out") == stopped, "read-only: the stopped run's files untouched")
     subprocess.run(["mount", "-o", "remount,rw,size=64m", "fs"], check=True)
     r = run_command(hmadem, "run", scenario, "-o", "fs/out", "--resume", "--threads", "1", "--set",
                     FAST, "--set", LONGER)

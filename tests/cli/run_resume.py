@@ -9,7 +9,6 @@ times. Then the refusals, each with exit code 2, a message, and nothing written:
 differs, a scenario file changed, a corrupted, truncated or foreign checkpoint, a folder whose run
 finished, and a bad checkpoint_interval_s."""
 import glob
-import hashlib
 import json
 import os
 import shutil
@@ -19,7 +18,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import (Checks, run_command, small_settle_scenario,  # noqa: E402
+from cli_support import (Checks, folder_state, run_command, small_settle_scenario,  # noqa: E402
                          small_sgc_scenario, TIME_FACTOR, write, write_superpave_mix)
 
 hmadem, source = sys.argv[1], sys.argv[2]
@@ -109,16 +108,6 @@ def kill_and_resume(scenario, out, points, what):
     check(log.count("resumed from step ") == len(points),
           f"{what}: log.txt says 'resumed from step S (t = ...)' once a resume")
     return process.returncode == 0
-
-
-def folder_state(folder):
-    state = {}
-    for dirpath, _, files in os.walk(folder):
-        for name in files:
-            path = os.path.join(dirpath, name)
-            with open(path, "rb") as f:
-                state[os.path.relpath(path, folder)] = hashlib.sha256(f.read()).hexdigest()
-    return state
 
 
 def refused(args, folder, words, what):

@@ -35,6 +35,20 @@ def write(name, text):
 TIME_FACTOR = float(__import__("os").environ.get("HMADEM_TEST_TIME_FACTOR", "1"))
 
 
+def folder_state(folder):
+    """{path relative to `folder`: SHA-256 of its bytes} of every file under `folder`: compare two
+    calls to see that nothing in it was written, changed or removed."""
+    import hashlib
+    import os
+    state = {}
+    for dirpath, _, files in os.walk(folder):
+        for name in files:
+            path = os.path.join(dirpath, name)
+            with open(path, "rb") as f:
+                state[os.path.relpath(path, folder)] = hashlib.sha256(f.read()).hexdigest()
+    return state
+
+
 def run_command(*args, env=None, timeout=600):
     """Runs a command to its end; `timeout` seconds (times TIME_FACTOR) at most."""
     return subprocess.run([*args], capture_output=True, text=True, timeout=timeout * TIME_FACTOR,
