@@ -46,5 +46,18 @@ TEST(ClumpTemplateFile, NonPositiveRadiusIsAnInputErrorWithItsLine) {
   EXPECT_THROW(io::readClumpShape(writeFile("clump_nor.csv", "x,y,z\n0,0,0\n")), InputError);
 }
 
+TEST(ClumpTemplateFile, HeaderWithoutSpheresIsAnInputErrorNamingTheFile) {
+  // Found by scripts/fuzz (clump_template, seed 3): it reached the mass integration with no
+  // sphere, whose std::invalid_argument ended the program with exit 1 and no file in the message.
+  const std::string path = writeFile("clump_empty.csv", "# TA ula.cs\"v.\nx,y,z,r\n\n");
+  try {
+    io::readClumpShape(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.context().file, path);
+    EXPECT_NE(std::string(e.what()).find("no spheres"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace hmadem

@@ -13,6 +13,10 @@ ClumpShape readClumpShape(const std::string& path) {
   const auto& y = table.column("y");
   const auto& z = table.column("z");
   const auto& r = table.column("r");
+  if (table.rows() == 0) {  // a header (and comments) without a sphere: found by fuzzing
+    throw InputError({path, "", std::nullopt, "at least one row x, y, z, r"},
+                     "the clump template has no spheres");
+  }
   std::vector<Vec3> centres;
   std::vector<double> radii;
   for (std::size_t row = 0; row < table.rows(); ++row) {
