@@ -12,8 +12,8 @@
 - folders that cannot be written (the same tmpfs remounted read-only: tests run as root, for whom
   permission bits forbid nothing): `--resume` of the stopped run before there is room, `-o` a new
   folder and `-o` an empty one each exit 2 before any work, naming the folder and "Read-only
-  file system", and nothing is written or changed. Where the kernel refuses the namespace (some containers), that part says "skipped" and
-  the rest still runs."""
+  file system", and nothing is written or changed. Where the kernel refuses the namespace (some
+  containers), those parts say "skipped" and the rest still runs."""
 import os
 import shutil
 import subprocess

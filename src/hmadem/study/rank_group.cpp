@@ -37,20 +37,20 @@ bool launchedByMpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
 }
 
-// Open MPI 4.1 keeps blocks it allocates in MPI_Init and MPI_Finalize until the process ends, some
-// from plugins it has unloaded by then, and LeakSanitizer reports them as leaks of this program
-// (the sanitizer suite, docs/validation/reliability.md); a collective's first call allocates
-// such blocks too. Under the sanitizer, the allocations made inside this file's MPI calls on this
-// thread are not counted; everything else still is.
-// Its progress thread allocates too, out of reach of a per-thread disabler, from a plugin it
-// unloads at MPI_Finalize; LeakSanitizer then cannot name the module. keepMpiPluginsLoaded marks
-// the loaded Open MPI plugins as never unloaded, so that such a report names its plugin and the
+// Open MPI 4.1 keeps blocks it allocates in MPI_Init, MPI_Finalize and a collective's first call
+// until the process ends, some from plugins it has unloaded by then, and LeakSanitizer reports them
+// as leaks of this program (docs/validation/reliability.md, "Sanitizers"). Under the sanitizer,
+// runtimeCall does not count the allocations made inside the MPI call on this thread; everything
+// else still is. Its progress thread allocates too, out of reach of a per-thread disabler:
+// keepMpiPluginsLoaded keeps the plugins mapped, so that such a report names its library and the
 // suppression of scripts/test (tests/support/lsan-suppressions.txt: libpmix) applies.
-struct MpiRuntimeAllocations {
+template <class Call>
+void runtimeCall(Call call) {
 #ifdef HMADEM_LEAK_SANITIZER
-  __lsan::ScopedDisabler notCounted;
+  const __lsan::ScopedDisabler notCounted;
 #endif
-};
+  call();
+}
 
 void keepMpiPluginsLoaded() {
 #ifdef HMADEM_LEAK_SANITIZER
@@ -77,10 +77,7 @@ bool mpiAvailable() {
 RankGroup::RankGroup() {
 #ifdef HMADEM_HAVE_MPI
   if (!launchedByMpirun()) return;
-  {
-    [[maybe_unused]] const MpiRuntimeAllocations runtime;
-    MPI_Init(nullptr, nullptr);
-  }
+  runtimeCall([] { MPI_Init(nullptr, nullptr); });
   keepMpiPluginsLoaded();
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
@@ -93,16 +90,14 @@ RankGroup::RankGroup() {
 RankGroup::~RankGroup() {
 #ifdef HMADEM_HAVE_MPI
   if (!mpi_) return;
-  [[maybe_unused]] const MpiRuntimeAllocations runtime;
-  MPI_Finalize();
+  runtimeCall([] { MPI_Finalize(); });
 #endif
 }
 
 void RankGroup::barrier() const {
 #ifdef HMADEM_HAVE_MPI
   if (!mpi_) return;
-  [[maybe_unused]] const MpiRuntimeAllocations runtime;
-  MPI_Barrier(MPI_COMM_WORLD);
+  runtimeCall([] { MPI_Barrier(MPI_COMM_WORLD); });
 #endif
 }
 
@@ -111,15 +106,9 @@ std::string RankGroup::broadcast(const std::string& text) const {
   if (!mpi_) return text;
   int length = static_cast<int>(text.size());
   std::vector<char> buffer(text.begin(), text.end());
-  {
-    [[maybe_unused]] const MpiRuntimeAllocations runtime;
-    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  }
+  runtimeCall([&] { MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD); });
   buffer.resize(static_cast<std::size_t>(length));
-  {
-    [[maybe_unused]] const MpiRuntimeAllocations runtime;
-    MPI_Bcast(buffer.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
-  }
+  runtimeCall([&] { MPI_Bcast(buffer.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD); });
   return std::string(buffer.begin(), buffer.end());
 #else
   return text;
