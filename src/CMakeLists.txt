@@ -44,7 +44,7 @@ hmadem_library(motion USES contact)
 # The Scene and Simulation::step, the DEM cycle, above the folders it runs.
 hmadem_library(engine USES contact motion neighbor geometry)
 # Wall drivers: plug-ins the engine calls through Simulation::WallDriver (a function of a Scene).
-hmadem_library(control USES engine)
+hmadem_library(control USES engine mix)
 # Files: CSV/JSON/VTK writers, progress, the run folder (RunOutput records a
 # Simulation).
 hmadem_library(io USES engine rheology mix analysis input DEPENDS nlohmann_json::nlohmann_json)

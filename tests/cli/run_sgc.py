@@ -2,7 +2,10 @@
 Superpave 19 mix cut at 4.75 mm (about a thousand particles), Burgers contacts, heavy density
 scaling, 5 gyrations. Checks the output contract, one curve row per gyration, monotone
 densification, the servo pressure, eq. 4-1 from the height, the summary's N_ini/N_des/N_max, and
-that bad protocol values exit with code 2 before any work."""
+that bad protocol values exit with code 2 before any work. The bare Burgers law packs this specimen
+past G_mm in its preload (eq. 4-1 about −1 %), where the mastic's pore pressure would stop it at
+once: the test turns the pressure off (`[mix] pore_pressure = false`) to test the gyration and the
+servo; run_sgc_pore_pressure tests the pressure."""
 import csv
 import json
 import math
@@ -38,6 +41,7 @@ diameter_mm = 100.0
 height_mm = 100.0
 [mix]
 file = "mix.toml"
+pore_pressure = false
 [contact]
 law = "burgers"
 [settle]

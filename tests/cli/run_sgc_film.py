@@ -3,7 +3,10 @@ the Superpave 19 mix cut at 9.5 mm, 90 mm high (about 160 particles), the coated
 defaults from the mix, 2 gyrations. Checks that the film's thickness is the mix's binder film
 (surface-area method, recomputed here from the mix file), that log.txt and summary.json say so,
 that the stones overlap no more than the stone core's elastic give allows, and that bad film
-values exit with code 2 before any work."""
+values exit with code 2 before any work. The binder film does not hold these stones apart
+(docs/validation/sgc.md): the preload packs them past G_mm, where the mastic's pore pressure would
+carry the platen before the stones bear; the stone core's give is what is tested here, so the
+pressure is off (`[mix] pore_pressure = false`; run_sgc_pore_pressure tests it)."""
 import json
 import math
 import os
@@ -31,7 +34,7 @@ check(all(s in sieves for s in factors), "the example mix has every surface-area
 binder_film_um = 1000.0 * pb / ((100.0 - pb) * 1.03 * area)
 
 
-scenario = write("sgc.toml", film_sgc_scenario())
+scenario = write("sgc.toml", film_sgc_scenario(mix="pore_pressure = false"))
 subprocess.run(["rm", "-rf", "out"])
 r = run_command(hmadem, "run", scenario, "-o", "out", "--threads", "2")
 check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})")

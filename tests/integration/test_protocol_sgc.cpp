@@ -26,8 +26,8 @@ TEST(SgcProtocol, OneRowPerGyrationWhileThePlatenComesDown) {
   ASSERT_EQ(run.code, 0);
   const io::CsvTable& curve = run.curve;
   ASSERT_EQ(curve.rows(), 4u);
-  for (const char* column :
-       {"air_voids_particles_pct", "inertial_number", "kinetic_to_work", "mold_tilt_deg"}) {
+  for (const char* column : {"air_voids_particles_pct", "inertial_number", "kinetic_to_work",
+                             "mold_tilt_deg", "mastic_pressure_kPa"}) {
     EXPECT_TRUE(curve.has(column)) << column;
   }
   const double period = 60.0 / 120.0, dt = run.summary["time_step_s"].get<double>();

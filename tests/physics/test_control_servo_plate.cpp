@@ -3,6 +3,8 @@
 // columns carry the load axially, so the servo must find the platen position where the linear
 // contacts carry exactly p·A. Checks: the mean pressure over the last 1000 steps within ±2 % of the
 // target, every step of that window within ±2 %, and again after the target is doubled.
+// With the mastic's pore pressure (mix/mastic_pores.hpp) the platen stops where the mastic fills
+// the pores, at the height where the contacts and the pressure together carry p·A (closed form).
 
 #include <gtest/gtest.h>
 
@@ -127,6 +129,45 @@ TEST(ServoPlate, StrainRateCapClosesExponentiallyWithoutContacts) {
   for (int s = 0; s < steps; ++s) sim.step();
   const double expected = h0 * std::pow(1.0 - 2.0 * dt, steps);
   EXPECT_NEAR(sim.scene().walls[1].pose.position.z(), expected, 1e-12);  // rounding only
+}
+
+// The columns' mastic fills the box at h_full = 6R − 0.3·s, s the elastic shortening under the
+// target alone: the platen stops above the height the contacts would give, where the columns
+// (16 in parallel, four springs of k in series each) and the pore pressure carry the target:
+//   a·(6R − h) + K·A·(V_c(1 + r) − (1 − f)·A·h)/(V_c·r) = F,   a = 16k/4.
+// Tolerance: 1 % of s on the height, 2 % on the total pressure (the servo's band) and on u.
+TEST(ServoPlate, TheMasticsPorePressureStopsThePlatenWhereThePoresAreFull) {
+  for (const double floor_pct : {0.0, 1.0}) {
+    Simulation sim = columnPack();
+    control::ServoPlateParameters p;
+    p.pressure_kPa = 100.0;
+    p.area_m2 = kSide * kSide;
+    p.maxSpeed_mm_s = 100.0;
+    const double coarse = 48.0 * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+    const double a = 16.0 * kStiffness / 4.0;
+    const double shortening = p.targetForce_N() / a;
+    const double full = 6.0 * kRadius - 0.3 * shortening;
+    const double f = 0.01 * floor_pct;
+    const double r = ((1.0 - f) * p.area_m2 * full - coarse) / coarse;  // V_mastic / V_c
+    p.pores.ratios = {r, 0.0};
+    p.pores.floorAirVoids_pct = floor_pct;
+    p.pores.bulkModulus_GPa = 0.01;  // soft, so that the closed form's height differs from full
+    p.coarseVolume_m3 = coarse;
+    const control::ServoPlate servo(1, p);
+    sim.addWallDriver(servo);
+    const Window w = holdPressure(sim, servo, 20000, 1000);
+    const double target = p.pressure_kPa * 1e3;
+    EXPECT_NEAR(w.mean, target, 0.02 * target) << floor_pct;  // total pressure, ±2 %
+    const double K = p.pores.bulkModulus_GPa * 1e9;
+    const double b = K * p.area_m2 / (coarse * r);
+    const double h = (a * 6.0 * kRadius + b * coarse * (1.0 + r) - p.targetForce_N()) /
+                     (a + b * (1.0 - f) * p.area_m2);
+    ASSERT_LT(h, full);
+    ASSERT_GT(h, 6.0 * kRadius - shortening);  // the pores stop it above the elastic height
+    EXPECT_NEAR(sim.scene().walls[1].pose.position.z(), h, 0.01 * shortening) << floor_pct;
+    const double u = K * (coarse * (1.0 + r) - (1.0 - f) * p.area_m2 * h) / (coarse * r);
+    EXPECT_NEAR(servo.porePressure_Pa(sim.scene()), u, 0.02 * u) << floor_pct;
+  }
 }
 
 }  // namespace

@@ -154,11 +154,11 @@ record_interval_s = 0.05
 
 
 def film_sgc_scenario(film="", burgers="", gyrations=2, n_ini=1, n_des=2, n_max=2,
-                      snapshot_gyrations=(0, 2), law="burgers"):
+                      snapshot_gyrations=(0, 2), law="burgers", mix=""):
     """The text of a short gyratory run with the mastic film on write_superpave_mix's mix.toml
     (at a 9.5 mm cut-off, 90 mm high: about 160 particles): a 100 mm mold, seed 3, a 0.4 s settle
     at mass scale 25, I = 1e-2. `film` and `burgers` are lines put under [contact.film] and
-    [contact.burgers]."""
+    [contact.burgers], `mix` lines under [mix]."""
     snapshots = f"snapshot_gyrations = {list(snapshot_gyrations)}\n" if snapshot_gyrations else ""
     return f"""
 [scenario]
@@ -169,6 +169,7 @@ diameter_mm = 100.0
 height_mm = 250.0
 [mix]
 file = "mix.toml"
+{mix}
 [contact]
 law = "{law}"
 [contact.burgers]

@@ -69,6 +69,18 @@ TEST(RunWarnings, ImpossibleDensityIsLoggedCountedAndNamesTheKey) {
   EXPECT_EQ(misfit.warnings().kinds()[0].key, "mix.cutoff_mm");
 }
 
+// With the mastic's pore pressure, air voids a little below 0 are its own compression (0.05
+// points at K = 2 GPa), not an impossible density; below the allowance they still are.
+TEST(RunWarnings, TheMasticsCompressionIsNoImpossibleDensity) {
+  io::RunOutput output(freshDir("allowance"), false, {});
+  output.setDensityCheck(0.35, 0.19, "contact.burgers.E1_MPa", 0.05);
+  output.record(rowAt(0, -0.003));
+  output.record(rowAt(1, -0.05));
+  EXPECT_EQ(output.warnings().count("impossible_density"), 0);
+  output.record(rowAt(2, -0.06));
+  EXPECT_EQ(output.warnings().count("impossible_density"), 1);
+}
+
 TEST(RunWarnings, StrictExitsOneAndSummaryCountsThem) {
   RunOptions options;
   options.strict = true;

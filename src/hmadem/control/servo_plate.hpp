@@ -7,10 +7,16 @@
 // (maxStiffness, the Maxwell spring for Burgers), which never overestimates the response, and the
 // gain below 1 keeps the plate from chasing the particles' dynamic rebound. Without contacts the
 // plate advances at v_max (the approach of appendix C when stiffnessCompressionPlate = 0).
+//
+// With a mix, the platen also carries the mastic's pore pressure u once the mastic fills the
+// pores (mix/mastic_pores.hpp): its load is the stones' contacts plus u·A (Terzaghi), and Σ k
+// includes A²·(−du/dV), so that the servo holds the total pressure and unloads the stones when the
+// specimen is full.
 
 #include <cstddef>
 
 #include "hmadem/engine/scene.hpp"
+#include "hmadem/mix/mastic_pores.hpp"
 
 namespace hmadem::control {
 
@@ -27,7 +33,11 @@ struct ServoPlateParameters {
   // the loose packing dynamically; capping the strain rate keeps the inertial number of the
   // compression below the target as the gyration's is (see sgc_run.cpp).
   double maxStrainRate_1_s = 0.0;
-  double base_m = 0.0;           // height of the specimen's base (the bottom platen)
+  double base_m = 0.0;  // height of the specimen's base (the bottom platen)
+  // The mastic's pore pressure on the platen: the specimen is area × (platen height − base_m) and
+  // holds coarse stones of solid volume coarseVolume_m3. Off while coarseVolume_m3 is 0.
+  mix::MasticPores pores;
+  double coarseVolume_m3 = 0.0;
   double targetForce_N() const;  // pressure × area
 };
 
@@ -42,9 +52,12 @@ class ServoPlate {
   // The same rule with Σ k given (N/m), for a driver that has found the contacts itself.
   void drive(Scene& scene, double contactStiffness_N_per_m) const;
 
-  // Vertical load on the platen from the last step (N) and the pressure it means (Pa).
+  // Vertical load on the platen from the last step (N): the stones' contacts plus the mastic's
+  // pore pressure over the area; and the (total) pressure it means (Pa).
   double load_N(const Scene& scene) const;
   double pressure_Pa(const Scene& scene) const;
+  // The mastic's pore pressure u at the platen's height now (Pa; 0 without pores).
+  double porePressure_Pa(const Scene& scene) const;
   // Σ k of the particles touching the platen now (N/m).
   double contactStiffness(const Scene& scene) const;
   const ServoPlateParameters& parameters() const { return parameters_; }

@@ -73,14 +73,15 @@ void RunOutput::warn(std::string_view kind, std::string_view key, const std::str
 }
 
 void RunOutput::setDensityCheck(double fineToCoarse, double binderToCoarse,
-                                std::string overlapKey) {
+                                std::string overlapKey, double allowance_pct) {
+  densityAllowance_pct_ = allowance_pct;
   fineToCoarse_ = fineToCoarse;
   binderToCoarse_ = binderToCoarse;
   overlapKey_ = std::move(overlapKey);
 }
 
 void RunOutput::checkDensity(double airVoids_pct, double cycle, std::string_view basis) {
-  if (!(airVoids_pct < 0.0)) return;
+  if (!(airVoids_pct < -densityAllowance_pct_)) return;
   // Eq. 4-1: V_v = 1 − V_CA·(1 + V_FA/V_CA + V_be/V_CA), so the spheres' own solid fraction is
   // V_CA = (1 − V_v) / (1 + ratios). Equal spheres fill at most 0.74 without overlapping.
   const double coarse =

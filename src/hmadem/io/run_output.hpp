@@ -57,8 +57,10 @@ class RunOutput {
   // says which air voids ("from the height", "from the particle volumes").
   void checkDensity(double airVoids_pct, double cycle, std::string_view basis);
   // The eq. 4-1 ratios of the run, so checkDensity can tell overlap from a mix misfit, and the
-  // contact-law key that limits overlap.
-  void setDensityCheck(double fineToCoarse, double binderToCoarse, std::string overlapKey);
+  // contact-law key that limits overlap. Air voids down to −allowance_pct are not impossible: the
+  // mastic's own compression under its pore pressure (mix/mastic_pores.hpp).
+  void setDensityCheck(double fineToCoarse, double binderToCoarse, std::string overlapKey,
+                       double allowance_pct = 0.0);
   // Tells the plan now (log.txt and console); the first showProgress after kEstimateAfter_s of
   // wall time adds the projected time, and a later one that projects kEstimateRevisionFactor
   // times longer tells the revised time.
@@ -89,7 +91,7 @@ class RunOutput {
   io::SnapshotSeries snapshots_;
   io::Progress progress_;
   std::shared_ptr<io::RunWarnings> warnings_;
-  double fineToCoarse_ = 0.0, binderToCoarse_ = 0.0;
+  double fineToCoarse_ = 0.0, binderToCoarse_ = 0.0, densityAllowance_pct_ = 0.0;
   std::string overlapKey_ = "contact.law";
   RunPlan plan_;
   bool estimatePending_ = false;

@@ -28,7 +28,8 @@ struct CompactionOutputs {
   void useMix(const SceneDefinition& definition) {
     protocol::useMix(output, definition);
     settle.setDensityCheck(definition.mix.ratios.fine_to_coarse,
-                           definition.mix.ratios.binder_to_coarse, overlapKey(definition));
+                           definition.mix.ratios.binder_to_coarse, overlapKey(definition),
+                           densityAllowance_pct(definition));
   }
   // The plan in both logs and on the console; the settle stage, which runs first, measures the
   // rate for the first estimate, the compaction (whose contacts are more) for a second one.

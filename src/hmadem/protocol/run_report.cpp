@@ -28,6 +28,22 @@ nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
   return io::specimenJson(s);
 }
 
+nlohmann::json masticPoresJson(const std::optional<mix::MasticPores>& pores,
+                               double maxPressure_Pa) {
+  if (!pores) return {{"enabled", false}};
+  return {{"enabled", true},
+          {"bulk_modulus_GPa", pores->bulkModulus_GPa},
+          {"air_voids_floor_pct", pores->floorAirVoids_pct},
+          {"max_pressure_kPa", units::toKPa(maxPressure_Pa)}};
+}
+
+std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores) {
+  if (!pores) return "no mastic pore pressure";
+  return fmt::format(
+      "the mastic's pore pressure on the platen below {:g} % air voids (K = {:g} GPa)",
+      pores->floorAirVoids_pct, pores->bulkModulus_GPa);
+}
+
 nlohmann::json settleJson(const SettleResult& s) {
   return {{"settled", s.settled},
           {"time_s", s.time_s},
@@ -117,9 +133,14 @@ int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& 
   return code;
 }
 
+double densityAllowance_pct(const SceneDefinition& definition) {
+  return definition.mix.pores ? mix::masticCompressionAllowance_pct(*definition.mix.pores) : 0.0;
+}
+
 void useMix(io::RunOutput& output, const SceneDefinition& definition) {
   output.setDensityCheck(definition.mix.ratios.fine_to_coarse,
-                         definition.mix.ratios.binder_to_coarse, overlapKey(definition));
+                         definition.mix.ratios.binder_to_coarse, overlapKey(definition),
+                         densityAllowance_pct(definition));
   for (const std::string& note : definition.mix.notes) {
     output.log().print("mix: note: {}", note);
     output.log().echo(fmt::format("hmadem: mix {}: note: {}", definition.mix.mixFile, note));

@@ -22,6 +22,12 @@ namespace hmadem::protocol {
 nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
                             const mix::VolumeRatios& ratios);
 
+// summary.json's `mastic_pores`: whether the mastic's volume limit acted on the platen
+// (mix/mastic_pores.hpp), its K and floor, and the largest pore pressure it reached.
+nlohmann::json masticPoresJson(const std::optional<mix::MasticPores>& pores, double maxPressure_Pa);
+// The same for log.txt: one phrase.
+std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores);
+
 // The settle stage's part of summary.json.
 nlohmann::json settleJson(const SettleResult& settled);
 
@@ -42,6 +48,9 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
                                  const CompactionEnd& end, const SettleResult& settled,
                                  std::chrono::steady_clock::time_point start,
                                  const nlohmann::json& extra);
+
+// Air voids below 0 that the mastic's compression allows (points; 0 without the pore pressure).
+double densityAllowance_pct(const SceneDefinition& definition);
 
 // The mix reader's notes (what it assumed, mix::Mix::notes) to log.txt and the console, and the
 // density check against the run's eq. 4-1 ratios.

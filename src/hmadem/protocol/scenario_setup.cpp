@@ -116,7 +116,16 @@ ParticleDefinition readMixParticles(io::ScenarioReader& reader, const MoldDefini
   target.width_m = mold.width_mm * units::mm;
   const mix::SpecimenParticles particles = mix::specimenParticles(mixFile.design, target);
   ratios = {mix::volumeRatios(mixFile.design), resolved.string(), mixFile.notes,
-            mix::binderFilmThickness_um(mixFile.design)};
+            mix::binderFilmThickness_um(mixFile.design), std::nullopt};
+  if (reader.boolean("mix.pore_pressure", true)) {
+    mix::MasticPores pores;
+    pores.ratios = ratios.ratios;
+    pores.bulkModulus_GPa = reader.number("mix.mastic_bulk_modulus_GPa", Range::closed(0.01, 100.0),
+                                          pores.bulkModulus_GPa);
+    pores.floorAirVoids_pct =
+        reader.number("mix.air_voids_floor_pct", Range::closedOpen(0.0, 30.0), 0.0);
+    ratios.pores = pores;
+  }
 
   ParticleDefinition p;
   p.diameters_m = particles.diameters_m;

@@ -11,6 +11,7 @@
 #include "hmadem/contact/contact_model.hpp"
 #include "hmadem/engine/scene.hpp"
 #include "hmadem/io/scenario_reader.hpp"
+#include "hmadem/mix/mastic_pores.hpp"
 #include "hmadem/mix/volumetrics.hpp"
 #include "hmadem/motion/size_density_scaling.hpp"
 #include "hmadem/motion/time_step.hpp"
@@ -60,6 +61,9 @@ struct MixRatios {
   std::string mixFile;             // empty without a mix
   std::vector<std::string> notes;  // what the mix reader assumed (mix::Mix::notes), for log.txt
   std::optional<double> binderFilm_um;  // T_F of the mix (mix/film_thickness.hpp)
+  // The mastic's volume limit on the platens (mix/mastic_pores.hpp): `[mix] pore_pressure`
+  // (default on), `mastic_bulk_modulus_GPa`, `air_voids_floor_pct`. Unset without a mix or off.
+  std::optional<mix::MasticPores> pores;
 };
 
 struct SceneDefinition {

@@ -18,7 +18,8 @@ namespace hmadem::protocol {
 using control::GyrationKinematics;
 
 std::vector<std::string> sgcCurveColumns() {
-  return {"air_voids_particles_pct", "inertial_number", "kinetic_to_work", "mold_tilt_deg"};
+  return {"air_voids_particles_pct", "inertial_number", "kinetic_to_work", "mold_tilt_deg",
+          "mastic_pressure_kPa"};
 }
 
 namespace {
@@ -159,9 +160,10 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
   stage.resume = [=](Simulation& sim) {
     if (gyrate) addGyration(sim, gyration, *m);
   };
-  stage.afterStep = [=](const Scene& scene) {
+  stage.afterStep = [=, &tally](const Scene& scene) {
     m->work += wallPower(scene) * scene.dt;
     m->pressureSum += servo.pressure_Pa(scene);
+    tally.maxPorePressure_Pa = std::max(tally.maxPorePressure_Pa, servo.porePressure_Pa(scene));
     ++m->samples;
   };
   stage.clock = [=, &sgc](const Scene& scene) {
@@ -205,7 +207,8 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
         {particleVoidsPct(scene, frame, h, gyration.kinematics),
          inertialNumber(shearRate, frame.meanDiameter_m * sizeScaledDiameterRatio(scene.particles),
                         frame.density_kg_m3, pressure, scene.inertialMassScale),
-         m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg}};
+         m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg,
+         units::toKPa(servo.porePressure_Pa(scene))}};
   };
   stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const io::CurveRow& row) {
     const double cycle = row.cycle, particleVoids = row.extra[0];

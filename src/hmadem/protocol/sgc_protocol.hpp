@@ -24,6 +24,7 @@ struct SgcTally {
   double maxInertialNumber = 0.0;
   double maxKineticToWork = 0.0;
   int quasiStaticWarnings = 0;
+  double maxPorePressure_Pa = 0.0;  // the mastic's, on the top platen (mix/mastic_pores.hpp)
 };
 
 struct SgcFrame {

@@ -8,6 +8,7 @@
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/protocol/compaction_run.hpp"
+#include "hmadem/protocol/run_report.hpp"
 #include "hmadem/protocol/sgc_protocol.hpp"
 
 namespace hmadem::protocol {
@@ -61,16 +62,19 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   protocol.cycleWord = "gyrations";
   protocol.description = fmt::format(
       "sgc: {} mass scale {:.4g}, platen strain rate at most {:.3g} 1/s, angle {:.3g} deg, {:.3g} "
-      "gyr/min, {} kinematics",
+      "gyr/min, {} kinematics, {}",
       sgc.explicitMassScale ? "explicit" : "automatic", scale, sgc.servo.maxStrainRate_1_s,
-      sgc.gyration.angle_deg, sgc.gyration.speed_rpm, kinematicsName(sgc));
+      sgc.gyration.angle_deg, sgc.gyration.speed_rpm, kinematicsName(sgc),
+      masticPoresLogPhrase(definition.mix.pores));
   protocol.plan = [&](double dt) {
     const double period = sgc.gyration.period_s();
     return io::StagePlan{
         "sgc", std::ceil(sgc.gyrations * period / dt), sgc.stopHeight_mm > 0.0,
         fmt::format("sgc.gyrations {} x {:g} s / dt {:.3g} s", sgc.gyrations, period, dt)};
   };
-  protocol.stages = [&](Simulation&, io::RunOutput& output) {
+  protocol.stages = [&](Simulation& sim, io::RunOutput& output) {
+    // The mastic fills the pores between these stones (eq. 4-1's V_CA).
+    if (definition.mix.pores) sgc.servo.coarseVolume_m3 = solidVolume_m3(sim.scene());
     return sgcStages(sgc, frame, output, tally);
   };
   protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {
@@ -90,6 +94,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
                    {"n_max", sgc.nMax},
                    {"preloaded", tally.preload.reached},
                    {"preload_time_s", tally.preload.time_s}};
+    json["mastic_pores"] = masticPoresJson(definition.mix.pores, tally.maxPorePressure_Pa);
     json["quasi_static"] = {{"inertial_mass_scale", json["inertial_mass_scale"]},
                             {"mass_scale_source", sgc.explicitMassScale ? "explicit" : "automatic"},
                             {"target_inertial_number", sgc.targetInertialNumber},
