@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/core/error.hpp"
@@ -88,6 +89,46 @@ TEST(CoatedStone, StoneCoreAloneIsElasticAndConservative) {
   const double f1 = drive.step(-19e-6);  // 1 µm into the core
   const double kc = law.coreStiffness(2e-2);
   EXPECT_NEAR(f1 - drive.history.normalForce, kc * 1e-6, 1e-9 * kc * 1e-6);
+}
+
+// The yielding film (`[contact.film] yield_stress_kPa`): pushed in fast, the Burgers film would
+// carry far more than σ_y over its flattened area; the force stays at F_y = 2π σ_y R* δ_f, the
+// same at two rates ten times apart (rate-independent where it yields), and the cycle in and out
+// still creates no work. Tolerance: rounding (1e-12 of F_y).
+TEST(CoatedStone, YieldingFilmCarriesItsYieldForceAtAnyRate) {
+  MasticFilmParameters film{0.4e-3, 10e-6};
+  film.yieldStress_Pa = 100e3;
+  const CoatedStoneLaw law(BurgersLawParameters{}, film, StoneCoreParameters{});
+  const double gap = 0.8e-3, depth = 0.4e-3;  // half of the squeezable film, no stone contact
+  std::vector<double> forces[2];
+  for (int run = 0; run < 2; ++run) {
+    const int steps = run == 0 ? 1000 : 10000;  // 0.1 s and 1 s at dt = 1e-4
+    FilmDrive drive(law, 1e-4, gap);
+    for (int n = 1; n <= steps; ++n) {
+      const double compression = depth * n / steps;
+      const double f = drive.step(-gap + compression);
+      const double yield = 2.0 * kPi * film.yieldStress_Pa * 5e-3 * compression;
+      ASSERT_LE(f, yield * (1.0 + 1e-12)) << n;
+      if (n % (steps / 10) == 0) forces[run].push_back(f / yield);
+    }
+    EXPECT_TRUE(drive.history.flags & BurgersLaw::kYielded);
+    for (int n = steps; n >= 0; --n) drive.step(-gap + depth * n / steps - 1e-9);
+    EXPECT_GE(drive.work, 0.0);  // dissipated, never created
+  }
+  for (std::size_t k = 0; k < forces[0].size(); ++k) {
+    EXPECT_NEAR(forces[0][k], 1.0, 1e-12) << k;  // at the yield force, both rates
+    EXPECT_NEAR(forces[1][k], 1.0, 1e-12) << k;
+  }
+}
+
+// Without a yield stress the same fast push carries the Burgers force, far above that F_y.
+TEST(CoatedStone, FilmWithoutYieldStressIsTheBurgersFilm) {
+  const CoatedStoneLaw law(BurgersLawParameters{}, {0.4e-3, 10e-6}, StoneCoreParameters{});
+  FilmDrive drive(law, 1e-4, 0.8e-3);
+  double f = 0.0;
+  for (int n = 1; n <= 1000; ++n) f = drive.step(-0.8e-3 + 0.4e-3 * n / 1000);
+  EXPECT_GT(f, 10.0 * 2.0 * kPi * 100e3 * 5e-3 * 0.4e-3);
+  EXPECT_FALSE(drive.history.flags & BurgersLaw::kYielded);
 }
 
 // Five 10 mm stones in a column on a plane, pushed down by a constant force on the top one.

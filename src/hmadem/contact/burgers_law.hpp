@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "hmadem/contact/contact_geometry.hpp"
 #include "hmadem/rheology/burgers_model.hpp"
@@ -109,6 +110,7 @@ class BurgersLaw {
   // Bits of ContactHistory::flags set by this law at each step.
   static constexpr std::uint32_t kSliding = 1u << 0;     // Coulomb cap active
   static constexpr std::uint32_t kTensionCut = 1u << 1;  // normal force clipped to zero
+  static constexpr std::uint32_t kYielded = 1u << 4;     // normal force held at its yield limit
 
   // Throws InputError (key = the field name) for non-positive stiffness/viscosity, ν outside
   // (−1, 0.5) or a friction angle outside [0°, 90°).
@@ -129,10 +131,15 @@ class BurgersLaw {
   // drives the element (here the overlap of the spheres; there the compression of the film) and
   // `scale` is D = R_a + R_b in the continuum form, 1 in the direct form.
   // touch: a new contact (eq. 2.38–2.40); advance: one step of eq. 2.28/2.37.
+  // `normalLimit` (N) caps the normal force the way the tension cut floors it: a plastic slider in
+  // series takes the excess displacement, and the Kelvin element is advanced with the force the
+  // element carries (CoatedStoneLaw's yielding film); infinite for the law itself.
   double scaleOf(double sumRadii) const { return parameters_.scaleWithRadii ? sumRadii : 1.0; }
-  ContactForce touch(double overlap, double scale, ContactHistory& h) const;
+  ContactForce touch(double overlap, double scale, ContactHistory& h,
+                     double normalLimit = kNoLimit) const;
   ContactForce advance(const ContactGeometry& g, double overlap, double scale, ContactHistory& h,
-                       const detail::BurgersStep& c) const;
+                       const detail::BurgersStep& c, double normalLimit = kNoLimit) const;
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   // The step coefficients with the Maxwell dashpot's fluidity scaled by w in [0, 1]
   // (1/C_m → w/C_m, in normal and shear alike): w = 0 locks the dashpot. One division.
   detail::BurgersStep withMaxwellFluidity(const detail::BurgersStep& c, double w) const {
@@ -202,16 +209,22 @@ inline ContactForce BurgersLaw::force(const ContactGeometry& g, ContactHistory& 
 }
 
 // Eq. 2.38–2.40: all of the first overlap is in the Maxwell spring.
-inline ContactForce BurgersLaw::touch(double overlap, double scale, ContactHistory& h) const {
+inline ContactForce BurgersLaw::touch(double overlap, double scale, ContactHistory& h,
+                                      double normalLimit) const {
   h = ContactHistory{};
   h.active = 1;
   h.overlap = overlap;
   h.normalForce = kmNormal_ * scale * overlap;
+  if (h.normalForce > normalLimit) {
+    h.normalForce = normalLimit;
+    h.flags |= kYielded;
+  }
   return {h.normalForce, Vec3::Zero()};
 }
 
 inline ContactForce BurgersLaw::advance(const ContactGeometry& g, double overlap, double scale,
-                                        ContactHistory& h, const detail::BurgersStep& c) const {
+                                        ContactHistory& h, const detail::BurgersStep& c,
+                                        double normalLimit) const {
   const double invScale = parameters_.scaleWithRadii ? 1.0 / scale : 1.0;
   h.flags = 0;
 
@@ -221,6 +234,9 @@ inline ContactForce BurgersLaw::advance(const ContactGeometry& g, double overlap
   if (fn < 0.0 && !parameters_.allowTension) {
     fn = 0.0;  // no tension: the element carries zero force, the Kelvin part recovers freely
     h.flags |= kTensionCut;
+  } else if (fn > normalLimit) {
+    fn = normalLimit;  // yield: the slider flows, the element carries the limit
+    h.flags |= kYielded;
   }
   const double gain = c.gainHat * invScale;
   h.normalKelvin = c.kelvinDecay * h.normalKelvin + gain * (fn + h.normalForce);

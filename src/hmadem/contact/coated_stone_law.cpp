@@ -27,6 +27,9 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
     reject("contact.film.residual_um",
            fmt::format("0 <= residual < thickness ({:g} µm)", film.thickness_m / units::um),
            fmt::format("residual film is {:g} µm", film.residual_m / units::um));
+  if (!(film.yieldStress_Pa >= 0.0) || !std::isfinite(film.yieldStress_Pa))
+    reject("contact.film.yield_stress_kPa", "> 0",
+           fmt::format("film yield stress is {:g} kPa", film.yieldStress_Pa / units::kPa));
   const double stiffness =
       mastic.scaleWithRadii ? core.youngsModulus_GPa * units::GPa : core.stiffness_N_per_m;
   if (!(stiffness > 0.0) || !std::isfinite(stiffness))

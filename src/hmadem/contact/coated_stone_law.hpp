@@ -29,6 +29,15 @@
 // parallel with the film, and a tangential spring K_c/(2(1 + ν_c)) with a Coulomb slider
 // |f_t| ≤ tan φ_c · f_c. Both elastic: no rate, no creep (the stones are granite, not mastic).
 //
+// Yield (optional, `[contact.film] yield_stress_kPa`). The film as a plastic material: its normal
+// force is capped at σ_y over the flattened area of the coated contact, F_y = 2π·σ_y·R*·δ_f
+// (a² = 2R*δ_f of two spheres, or a sphere on a plane), by a slider in series with the Burgers
+// element (BurgersLaw's normalLimit). Where the force would exceed F_y the film flows out at once,
+// whatever the rate: a rate-independent densification under the gyration's changing forces (a
+// fine-aggregate mastic that yields, not only creeps). It hardens as the film is compressed (F_y
+// grows with δ_f) and, like the creep, ends where the stones bear. Dissipative: the slider only
+// takes displacement in the direction of the force.
+//
 // Hot per-contact state: ContactHistory (104 bytes): the film's Burgers state as BurgersLaw keeps
 // it, with `overlap` = δ_f of the previous step, and coreShear for the stone contact.
 
@@ -39,8 +48,9 @@
 namespace hmadem {
 
 struct MasticFilmParameters {
-  double thickness_m = 0.0;  // t, film on each stone (> 0)
-  double residual_m = 0.0;   // t_r, film left on each stone when the stones bear (0 ≤ t_r < t)
+  double thickness_m = 0.0;     // t, film on each stone (> 0)
+  double residual_m = 0.0;      // t_r, film left on each stone when the stones bear (0 ≤ t_r < t)
+  double yieldStress_Pa = 0.0;  // σ_y of the film (> 0), or 0: the film does not yield
 };
 
 struct StoneCoreParameters {
@@ -118,12 +128,16 @@ inline ContactForce CoatedStoneLaw::force(const ContactGeometry& g, ContactHisto
   const double residual = residualRatio_ * g.film;  // both residual films (one against a wall)
   const double allowance = g.film - residual;       // a > 0
   const double coreOverlap = g.overlap + residual;  // δ_c = −r
+  const double yieldLimit = film_.yieldStress_Pa > 0.0
+                                ? 2.0 * kPi * film_.yieldStress_Pa * g.effectiveRadius * filmOverlap
+                                : BurgersLaw::kNoLimit;  // F_y = 2π σ_y R* δ_f
   ContactForce f;
   if (h.active == 0) {
-    f = mastic_.touch(filmOverlap, scale, h);
+    f = mastic_.touch(filmOverlap, scale, h, yieldLimit);
   } else {
     const double fluidity = coreOverlap < 0.0 ? -coreOverlap / allowance : 0.0;  // r/a
-    f = mastic_.advance(g, filmOverlap, scale, h, mastic_.withMaxwellFluidity(c, fluidity));
+    f = mastic_.advance(g, filmOverlap, scale, h, mastic_.withMaxwellFluidity(c, fluidity),
+                        yieldLimit);
   }
   if (!(coreOverlap > 0.0)) {
     h.coreShear.setZero();

@@ -73,6 +73,11 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
                               ? "mix: binder film thickness, surface-area method"
                               : "none: the stones bear once the film is squeezed out";
 
+  report.yieldStress_kPa =
+      reader.has("contact.film.yield_stress_kPa")
+          ? reader.number("contact.film.yield_stress_kPa", Range::open(0.0, 1e6))
+          : 0.0;
+
   StoneCoreParameters core;
   core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",
                                          Range::closed(1e-3, 1e3), core.youngsModulus_GPa);
@@ -86,7 +91,8 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   report.coreModulus_GPa = core.youngsModulus_GPa;
   report.coreFrictionAngle_deg = core.friction_angle_deg;
 
-  const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um};
+  const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um,
+                                  report.yieldStress_kPa * units::kPa};
   return {CoatedStoneLaw(mastic, film, core), CoatedStoneLaw(wallMastic, film, wallCore), report};
 }
 
@@ -98,6 +104,8 @@ nlohmann::json filmJson(const FilmReport& film) {
           {"shell_fraction", film.shellFraction},
           {"residual_um", film.residual_um},
           {"residual_source", film.residualSource},
+          {"yield_stress_kPa", film.yieldStress_kPa > 0.0 ? nlohmann::json(film.yieldStress_kPa)
+                                                          : nlohmann::json(nullptr)},
           {"core_youngs_modulus_GPa", film.coreModulus_GPa},
           {"core_friction_angle_deg", film.coreFrictionAngle_deg}};
 }
@@ -106,9 +114,11 @@ std::string filmLogLine(const FilmReport& film) {
   if (!film.enabled)
     return "contact: no mastic film (the Burgers law acts from the spheres' surfaces)";
   return fmt::format(
-      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}); stone core "
+      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}){}; stone core "
       "E = {:g} GPa, friction {:.2f}°",
       film.thickness_um, film.thicknessSource, film.residual_um, film.residualSource,
+      film.yieldStress_kPa > 0.0 ? fmt::format(", yields at {:g} kPa", film.yieldStress_kPa)
+                                 : std::string(),
       film.coreModulus_GPa, film.coreFrictionAngle_deg);
 }
 

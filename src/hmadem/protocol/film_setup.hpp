@@ -31,6 +31,7 @@ struct FilmReport {
   bool enabled = false;
   double thickness_um = 0.0, residual_um = 0.0;
   double shellFraction = 1.0;  // of the mastic held as the shell (1 unless a mastic shell says so)
+  double yieldStress_kPa = 0.0;                 // σ_y of the film; 0: it does not yield
   std::string thicknessSource, residualSource;  // "scenario" or how the mix gave it
   double coreModulus_GPa = 0.0, coreFrictionAngle_deg = 0.0;
 };
