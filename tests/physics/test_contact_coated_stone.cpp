@@ -47,8 +47,9 @@ struct FilmDrive {
     geometry.film = film;
     lastOverlap = -film;
   }
-  double step(double overlap) {
+  double step(double overlap, double slip = 0.0) {
     geometry.overlap = overlap;
+    geometry.relativeVelocity = Vec3::UnitX() * (slip / dt);
     const double f = law.force(geometry, history, dt).normal;
     work += 0.5 * (f + lastForce) * (overlap - lastOverlap);
     lastForce = f;
@@ -129,6 +130,39 @@ TEST(CoatedStone, FilmWithoutYieldStressIsTheBurgersFilm) {
   for (int n = 1; n <= 1000; ++n) f = drive.step(-0.8e-3 + 0.4e-3 * n / 1000);
   EXPECT_GT(f, 10.0 * 2.0 * kPi * 100e3 * 5e-3 * 0.4e-3);
   EXPECT_FALSE(drive.history.flags & BurgersLaw::kYielded);
+}
+
+// Slip compaction (`[contact.film] slip_compaction` β): the stones held at a fixed compression
+// δ_f and slid past each other by S lose normal force as if the film were δ_f − β·(r/a)·S thick:
+// with the Maxwell dashpot locked (η1 = 1e9 MPa·s) and a fast Kelvin element (τ = 0.5 ms), the
+// springs in series give F(S) = F0·(1 − β(r/a)S/δ_f). Closed form within 1e-3 at two slip rates
+// ten times apart (1 s and 10 s for 1 mm: the Kelvin lag is τ/T ≤ 5e-4); no slip, no loss.
+TEST(CoatedStone, SlipCompactsTheFilmByTheDistanceNotTheTime) {
+  BurgersLawParameters mastic;
+  mastic.eta1_MPa_s = 1e9;
+  mastic.eta2_MPa_s = 0.01;
+  MasticFilmParameters film{0.4e-3, 10e-6};
+  film.slipCompaction = 0.1;
+  const CoatedStoneLaw law(mastic, film, StoneCoreParameters{});
+  const double gap = 0.8e-3, compression = 0.2e-3, allowance = 0.78e-3, slide = 1e-3;
+  const double remaining = (allowance - compression) / allowance;  // r/a, fixed while held
+  for (const int steps : {10000, 100000}) {
+    FilmDrive drive(law, 1e-4, gap);
+    for (int n = 1; n <= 10000; ++n) drive.step(-gap + compression * n / 10000);
+    for (int n = 0; n < 1000; ++n) drive.step(-gap + compression);
+    const double f0 = drive.lastForce;
+    double f = f0;
+    for (int n = 0; n < steps; ++n) f = drive.step(-gap + compression, slide / steps);
+    const double expected = f0 * (1.0 - film.slipCompaction * remaining * slide / compression);
+    EXPECT_NEAR(f, expected, 1e-3 * f0) << steps;
+    EXPECT_GE(drive.work, 0.0);
+  }
+  FilmDrive still(law, 1e-4, gap);
+  for (int n = 1; n <= 10000; ++n) still.step(-gap + compression * n / 10000);
+  for (int n = 0; n < 1000; ++n) still.step(-gap + compression);
+  const double f0 = still.lastForce;
+  for (int n = 0; n < 10000; ++n) still.step(-gap + compression);
+  EXPECT_NEAR(still.lastForce, f0, 1e-6 * f0);  // held without slip: no compaction
 }
 
 // Five 10 mm stones in a column on a plane, pushed down by a constant force on the top one.

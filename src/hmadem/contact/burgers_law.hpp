@@ -134,11 +134,14 @@ class BurgersLaw {
   // `normalLimit` (N) caps the normal force the way the tension cut floors it: a plastic slider in
   // series takes the excess displacement, and the Kelvin element is advanced with the force the
   // element carries (CoatedStoneLaw's yielding film); infinite for the law itself.
+  // `seriesFlow` (m) is displacement a slider in series takes this step whatever the force (the
+  // film compacted by slip, CoatedStoneLaw): the element is driven by δ − δ_prev − seriesFlow.
   double scaleOf(double sumRadii) const { return parameters_.scaleWithRadii ? sumRadii : 1.0; }
   ContactForce touch(double overlap, double scale, ContactHistory& h,
                      double normalLimit = kNoLimit) const;
   ContactForce advance(const ContactGeometry& g, double overlap, double scale, ContactHistory& h,
-                       const detail::BurgersStep& c, double normalLimit = kNoLimit) const;
+                       const detail::BurgersStep& c, double normalLimit = kNoLimit,
+                       double seriesFlow = 0.0) const;
   static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   // The step coefficients with the Maxwell dashpot's fluidity scaled by w in [0, 1]
   // (1/C_m → w/C_m, in normal and shear alike): w = 0 locks the dashpot. One division.
@@ -224,12 +227,12 @@ inline ContactForce BurgersLaw::touch(double overlap, double scale, ContactHisto
 
 inline ContactForce BurgersLaw::advance(const ContactGeometry& g, double overlap, double scale,
                                         ContactHistory& h, const detail::BurgersStep& c,
-                                        double normalLimit) const {
+                                        double normalLimit, double seriesFlow) const {
   const double invScale = parameters_.scaleWithRadii ? 1.0 / scale : 1.0;
   h.flags = 0;
 
   // Normal direction, driven by the signed change of overlap (eq. 2.36–2.37).
-  const double du = overlap - h.overlap;
+  const double du = overlap - h.overlap - seriesFlow;
   double fn = (du + c.kelvinLoad * h.normalKelvin) * (scale * c.invCHat) - c.dOverC * h.normalForce;
   if (fn < 0.0 && !parameters_.allowTension) {
     fn = 0.0;  // no tension: the element carries zero force, the Kelvin part recovers freely

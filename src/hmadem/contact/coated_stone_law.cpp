@@ -30,6 +30,9 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
   if (!(film.yieldStress_Pa >= 0.0) || !std::isfinite(film.yieldStress_Pa))
     reject("contact.film.yield_stress_kPa", "> 0",
            fmt::format("film yield stress is {:g} kPa", film.yieldStress_Pa / units::kPa));
+  if (!(film.slipCompaction >= 0.0) || !std::isfinite(film.slipCompaction))
+    reject("contact.film.slip_compaction", ">= 0",
+           fmt::format("film slip compaction is {:g}", film.slipCompaction));
   const double stiffness =
       mastic.scaleWithRadii ? core.youngsModulus_GPa * units::GPa : core.stiffness_N_per_m;
   if (!(stiffness > 0.0) || !std::isfinite(stiffness))

@@ -38,6 +38,15 @@
 // grows with δ_f) and, like the creep, ends where the stones bear. Dissipative: the slider only
 // takes displacement in the direction of the force.
 //
+// Slip compaction (optional, `[contact.film] slip_compaction` β). The film is a granular mastic
+// (fine aggregate in binder): sheared between two stones that slide on it, it compacts and flows
+// out of the gap, by a distance set by the slip, not by time. Each step a slider in series with
+// the Burgers element takes Δu_p = β·(r/a)·|Δs_t| (Δs_t the tangential relative displacement of
+// the stones this step, r/a the squeezable film left, as for the creep): the film's force drops
+// by what that thinning is worth and the load pushes the stones closer. Rate-independent (a
+// gyration at 30 or 60 rpm slides the stones by the same distance), it ends where the stones
+// bear, and it only dissipates (Δu_p ≥ 0 against a compressive force).
+//
 // Hot per-contact state: ContactHistory (104 bytes): the film's Burgers state as BurgersLaw keeps
 // it, with `overlap` = δ_f of the previous step, and coreShear for the stone contact.
 
@@ -51,6 +60,7 @@ struct MasticFilmParameters {
   double thickness_m = 0.0;     // t, film on each stone (> 0)
   double residual_m = 0.0;      // t_r, film left on each stone when the stones bear (0 ≤ t_r < t)
   double yieldStress_Pa = 0.0;  // σ_y of the film (> 0), or 0: the film does not yield
+  double slipCompaction = 0.0;  // β ≥ 0: film thinned per unit of slip, at first touch; 0: none
 };
 
 struct StoneCoreParameters {
@@ -136,8 +146,14 @@ inline ContactForce CoatedStoneLaw::force(const ContactGeometry& g, ContactHisto
     f = mastic_.touch(filmOverlap, scale, h, yieldLimit);
   } else {
     const double fluidity = coreOverlap < 0.0 ? -coreOverlap / allowance : 0.0;  // r/a
+    double flow = 0.0;  // Δu_p = β (r/a) |Δs_t|
+    if (film_.slipCompaction > 0.0 && fluidity > 0.0) {
+      const Vec3& n = g.normal;
+      const Vec3 slip = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * c.dt;
+      flow = film_.slipCompaction * fluidity * slip.norm();
+    }
     f = mastic_.advance(g, filmOverlap, scale, h, mastic_.withMaxwellFluidity(c, fluidity),
-                        yieldLimit);
+                        yieldLimit, flow);
   }
   if (!(coreOverlap > 0.0)) {
     h.coreShear.setZero();

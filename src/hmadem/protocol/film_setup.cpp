@@ -78,6 +78,9 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
           ? reader.number("contact.film.yield_stress_kPa", Range::open(0.0, 1e6))
           : 0.0;
 
+  report.slipCompaction =
+      reader.number("contact.film.slip_compaction", Range::closed(0.0, 10.0), 0.0);
+
   StoneCoreParameters core;
   core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",
                                          Range::closed(1e-3, 1e3), core.youngsModulus_GPa);
@@ -92,7 +95,7 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   report.coreFrictionAngle_deg = core.friction_angle_deg;
 
   const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um,
-                                  report.yieldStress_kPa * units::kPa};
+                                  report.yieldStress_kPa * units::kPa, report.slipCompaction};
   return {CoatedStoneLaw(mastic, film, core), CoatedStoneLaw(wallMastic, film, wallCore), report};
 }
 
@@ -106,6 +109,7 @@ nlohmann::json filmJson(const FilmReport& film) {
           {"residual_source", film.residualSource},
           {"yield_stress_kPa", film.yieldStress_kPa > 0.0 ? nlohmann::json(film.yieldStress_kPa)
                                                           : nlohmann::json(nullptr)},
+          {"slip_compaction", film.slipCompaction},
           {"core_youngs_modulus_GPa", film.coreModulus_GPa},
           {"core_friction_angle_deg", film.coreFrictionAngle_deg}};
 }
@@ -114,11 +118,14 @@ std::string filmLogLine(const FilmReport& film) {
   if (!film.enabled)
     return "contact: no mastic film (the Burgers law acts from the spheres' surfaces)";
   return fmt::format(
-      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}){}; stone core "
+      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}){}{}; stone "
+      "core "
       "E = {:g} GPa, friction {:.2f}°",
       film.thickness_um, film.thicknessSource, film.residual_um, film.residualSource,
       film.yieldStress_kPa > 0.0 ? fmt::format(", yields at {:g} kPa", film.yieldStress_kPa)
                                  : std::string(),
+      film.slipCompaction > 0.0 ? fmt::format(", compacts by {:g} of the slip", film.slipCompaction)
+                                : std::string(),
       film.coreModulus_GPa, film.coreFrictionAngle_deg);
 }
 
