@@ -181,6 +181,21 @@ BENCHMARK(DenseCylinderCoated)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
+// The same film compacted by slip with its fall-off (slip_compaction 0.03, decay 0.1, session 6):
+// what the exploration's extra path (a norm and an exponential per contact) costs.
+void DenseCylinderCoatedSlip(benchmark::State& state) {
+  MasticFilmParameters film{12e-6, 2e-6};
+  film.slipCompaction = 0.03;
+  film.slipCompactionDecay = 0.1;
+  timeStepsWithLaw(state, CoatedStoneLaw(BurgersLawParameters{}, film, StoneCoreParameters{}));
+}
+
+BENCHMARK(DenseCylinderCoatedSlip)
+    ->Arg(1)
+    ->Iterations(3000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
 // The scale runs (HMADEM_BENCH_STACK = 4, 16, 64 copies of the 5,000-sphere packing): fewer
 // steps, so that 320,000 particles take minutes.
 void DenseCylinderScale(benchmark::State& state) {

@@ -136,27 +136,35 @@ TEST(CoatedStone, FilmWithoutYieldStressIsTheBurgersFilm) {
 // δ_f and slid past each other by S lose normal force as if the film were δ_f − β·(r/a)·S thick:
 // with the Maxwell dashpot locked (η1 = 1e9 MPa·s) and a fast Kelvin element (τ = 0.5 ms), the
 // springs in series give F(S) = F0·(1 − β(r/a)S/δ_f). Closed form within 1e-3 at two slip rates
-// ten times apart (1 s and 10 s for 1 mm: the Kelvin lag is τ/T ≤ 5e-4); no slip, no loss.
+// ten times apart (1 s and 10 s for 1 mm: the Kelvin lag is τ/T ≤ 5e-4); no slip, no loss. With
+// the decay θ0 the rate carries e^{−(δ_f/a)/θ0}, constant too at a fixed compression.
 TEST(CoatedStone, SlipCompactsTheFilmByTheDistanceNotTheTime) {
   BurgersLawParameters mastic;
   mastic.eta1_MPa_s = 1e9;
   mastic.eta2_MPa_s = 0.01;
+  const double gap = 0.8e-3, compression = 0.2e-3, allowance = 0.78e-3, slide = 1e-3;
+  const double remaining = (allowance - compression) / allowance;  // r/a, fixed while held
+  for (const double decay : {0.0, 0.2})
+    for (const int steps : {10000, 100000}) {
+      MasticFilmParameters film{0.4e-3, 10e-6};
+      film.slipCompaction = 0.1;
+      film.slipCompactionDecay = decay;
+      const CoatedStoneLaw law(mastic, film, StoneCoreParameters{});
+      const double rate = film.slipCompaction * remaining *
+                          (decay > 0.0 ? std::exp(-(compression / allowance) / decay) : 1.0);
+      FilmDrive drive(law, 1e-4, gap);
+      for (int n = 1; n <= 10000; ++n) drive.step(-gap + compression * n / 10000);
+      for (int n = 0; n < 1000; ++n) drive.step(-gap + compression);
+      const double f0 = drive.lastForce;
+      double f = f0;
+      for (int n = 0; n < steps; ++n) f = drive.step(-gap + compression, slide / steps);
+      const double expected = f0 * (1.0 - rate * slide / compression);
+      EXPECT_NEAR(f, expected, 1e-3 * f0) << steps << " " << decay;
+      EXPECT_GE(drive.work, 0.0);
+    }
   MasticFilmParameters film{0.4e-3, 10e-6};
   film.slipCompaction = 0.1;
   const CoatedStoneLaw law(mastic, film, StoneCoreParameters{});
-  const double gap = 0.8e-3, compression = 0.2e-3, allowance = 0.78e-3, slide = 1e-3;
-  const double remaining = (allowance - compression) / allowance;  // r/a, fixed while held
-  for (const int steps : {10000, 100000}) {
-    FilmDrive drive(law, 1e-4, gap);
-    for (int n = 1; n <= 10000; ++n) drive.step(-gap + compression * n / 10000);
-    for (int n = 0; n < 1000; ++n) drive.step(-gap + compression);
-    const double f0 = drive.lastForce;
-    double f = f0;
-    for (int n = 0; n < steps; ++n) f = drive.step(-gap + compression, slide / steps);
-    const double expected = f0 * (1.0 - film.slipCompaction * remaining * slide / compression);
-    EXPECT_NEAR(f, expected, 1e-3 * f0) << steps;
-    EXPECT_GE(drive.work, 0.0);
-  }
   FilmDrive still(law, 1e-4, gap);
   for (int n = 1; n <= 10000; ++n) still.step(-gap + compression * n / 10000);
   for (int n = 0; n < 1000; ++n) still.step(-gap + compression);

@@ -149,16 +149,17 @@ TEST(ServoPlate, TheMasticsPorePressureStopsThePlatenWhereThePoresAreFull) {
     const double full = 6.0 * kRadius - 0.3 * shortening;
     const double f = 0.01 * floor_pct;
     const double r = ((1.0 - f) * p.area_m2 * full - coarse) / coarse;  // V_mastic / V_c
-    p.pores.ratios = {r, 0.0};
-    p.pores.floorAirVoids_pct = floor_pct;
-    p.pores.bulkModulus_GPa = 0.01;  // soft, so that the closed form's height differs from full
-    p.coarseVolume_m3 = coarse;
+    p.pores.pores.ratios = {r, 0.0};
+    p.pores.pores.floorAirVoids_pct = floor_pct;
+    p.pores.pores.bulkModulus_GPa = 0.01;  // soft, so the closed form's height differs from full
+    p.pores.coarseVolume_m3 = coarse;
+    p.pores.area_m2 = p.area_m2;
     const control::ServoPlate servo(1, p);
     sim.addWallDriver(servo);
     const Window w = holdPressure(sim, servo, 20000, 1000);
     const double target = p.pressure_kPa * 1e3;
     EXPECT_NEAR(w.mean, target, 0.02 * target) << floor_pct;  // total pressure, ±2 %
-    const double K = p.pores.bulkModulus_GPa * 1e9;
+    const double K = p.pores.pores.bulkModulus_GPa * 1e9;
     const double b = K * p.area_m2 / (coarse * r);
     const double h = (a * 6.0 * kRadius + b * coarse * (1.0 + r) - p.targetForce_N()) /
                      (a + b * (1.0 - f) * p.area_m2);

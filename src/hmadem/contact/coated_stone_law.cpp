@@ -33,6 +33,9 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
   if (!(film.slipCompaction >= 0.0) || !std::isfinite(film.slipCompaction))
     reject("contact.film.slip_compaction", ">= 0",
            fmt::format("film slip compaction is {:g}", film.slipCompaction));
+  if (!(film.slipCompactionDecay >= 0.0 && film.slipCompactionDecay <= 1.0))
+    reject("contact.film.slip_compaction_decay", "0 < θ0 <= 1",
+           fmt::format("slip compaction decay is {:g}", film.slipCompactionDecay));
   const double stiffness =
       mastic.scaleWithRadii ? core.youngsModulus_GPa * units::GPa : core.stiffness_N_per_m;
   if (!(stiffness > 0.0) || !std::isfinite(stiffness))

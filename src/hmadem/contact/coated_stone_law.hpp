@@ -45,7 +45,11 @@
 // the stones this step, r/a the squeezable film left, as for the creep): the film's force drops
 // by what that thinning is worth and the load pushes the stones closer. Rate-independent (a
 // gyration at 30 or 60 rpm slides the stones by the same distance), it ends where the stones
-// bear, and it only dissipates (Δu_p ≥ 0 against a compressive force).
+// bear, and it only dissipates (Δu_p ≥ 0 against a compressive force). With a decay θ0
+// (`slip_compaction_decay`) the rate also falls off exponentially with the film already used,
+// Δu_p = β·(r/a)·e^{−(δ_f/a)/θ0}·|Δs_t|: the free-volume form of granular compaction (the rate
+// falls as the packing tightens), whose film thins as θ0·ln(1 + βs/θ0) with the slip s while
+// r ≈ a, a logarithm of the work done on it rather than a straight line.
 //
 // Hot per-contact state: ContactHistory (104 bytes): the film's Burgers state as BurgersLaw keeps
 // it, with `overlap` = δ_f of the previous step, and coreShear for the stone contact.
@@ -61,6 +65,7 @@ struct MasticFilmParameters {
   double residual_m = 0.0;      // t_r, film left on each stone when the stones bear (0 ≤ t_r < t)
   double yieldStress_Pa = 0.0;  // σ_y of the film (> 0), or 0: the film does not yield
   double slipCompaction = 0.0;  // β ≥ 0: film thinned per unit of slip, at first touch; 0: none
+  double slipCompactionDecay = 0.0;  // θ0 in (0, 1]: its exponential fall-off; 0: none
 };
 
 struct StoneCoreParameters {
@@ -150,7 +155,10 @@ inline ContactForce CoatedStoneLaw::force(const ContactGeometry& g, ContactHisto
     if (film_.slipCompaction > 0.0 && fluidity > 0.0) {
       const Vec3& n = g.normal;
       const Vec3 slip = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * c.dt;
-      flow = film_.slipCompaction * fluidity * slip.norm();
+      double rate = film_.slipCompaction * fluidity;
+      if (film_.slipCompactionDecay > 0.0)
+        rate *= std::exp(-(1.0 - fluidity) / film_.slipCompactionDecay);
+      flow = rate * slip.norm();
     }
     f = mastic_.advance(g, filmOverlap, scale, h, mastic_.withMaxwellFluidity(c, fluidity),
                         yieldLimit, flow);

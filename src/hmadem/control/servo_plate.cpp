@@ -13,31 +13,13 @@ double ServoPlateParameters::targetForce_N() const {
 ServoPlate::ServoPlate(std::size_t wall, ServoPlateParameters parameters)
     : wall_(wall), parameters_(parameters) {}
 
-namespace {
-
-// The specimen's volume under the platen (m³): area × height above the base.
-double specimenVolume_m3(const Scene& scene, std::size_t wall, const ServoPlateParameters& p) {
-  return p.area_m2 * std::max(scene.walls[wall].pose.position.z() - p.base_m, 0.0);
-}
-
-// The pore pressure's share of Σ k: d(u·A)/dh = A²·(−du/dV).
-double poreStiffness_N_per_m(const Scene& scene, std::size_t wall, const ServoPlateParameters& p) {
-  if (!(p.coarseVolume_m3 > 0.0)) return 0.0;
-  return p.area_m2 * p.area_m2 *
-         mix::masticPoreStiffness_Pa_per_m3(p.pores, p.coarseVolume_m3,
-                                            specimenVolume_m3(scene, wall, p));
-}
-
-}  // namespace
-
 double ServoPlate::porePressure_Pa(const Scene& scene) const {
-  if (!(parameters_.coarseVolume_m3 > 0.0)) return 0.0;
-  return mix::masticPorePressure_Pa(parameters_.pores, parameters_.coarseVolume_m3,
-                                    specimenVolume_m3(scene, wall_, parameters_));
+  return parameters_.pores.pressure_Pa(scene.walls[wall_]);
 }
 
 double ServoPlate::load_N(const Scene& scene) const {
-  return scene.walls[wall_].force.z() + porePressure_Pa(scene) * parameters_.area_m2;
+  const Wall& plate = scene.walls[wall_];
+  return plate.force.z() + parameters_.pores.force_N(plate);
 }
 
 double ServoPlate::pressure_Pa(const Scene& scene) const {
@@ -62,8 +44,8 @@ void ServoPlate::operator()(Scene& scene) const {
 }
 
 void ServoPlate::drive(Scene& scene, double contactStiffness_N_per_m) const {
-  const double k = contactStiffness_N_per_m + poreStiffness_N_per_m(scene, wall_, parameters_);
   Wall& wall = scene.walls[wall_];
+  const double k = contactStiffness_N_per_m + parameters_.pores.stiffness_N_per_m(wall);
   double vMax = parameters_.maxSpeed_mm_s * units::mm;
   if (parameters_.maxStrainRate_1_s > 0.0) {
     const double height = std::max(wall.pose.position.z() - parameters_.base_m, 0.0);

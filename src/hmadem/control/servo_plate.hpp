@@ -15,8 +15,8 @@
 
 #include <cstddef>
 
+#include "hmadem/control/mastic_pore_load.hpp"
 #include "hmadem/engine/scene.hpp"
-#include "hmadem/mix/mastic_pores.hpp"
 
 namespace hmadem::control {
 
@@ -34,10 +34,9 @@ struct ServoPlateParameters {
   // compression below the target as the gyration's is (see sgc_run.cpp).
   double maxStrainRate_1_s = 0.0;
   double base_m = 0.0;  // height of the specimen's base (the bottom platen)
-  // The mastic's pore pressure on the platen: the specimen is area × (platen height − base_m) and
-  // holds coarse stones of solid volume coarseVolume_m3. Off while coarseVolume_m3 is 0.
-  mix::MasticPores pores;
-  double coarseVolume_m3 = 0.0;
+  // The mastic's pore pressure on the platen (its area and base the servo's; off while its
+  // coarseVolume_m3 is 0).
+  MasticPoreLoad pores;
   double targetForce_N() const;  // pressure × area
 };
 

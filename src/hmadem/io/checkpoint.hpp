@@ -13,7 +13,9 @@
 
 namespace hmadem::io {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: every input file, not the mix alone
+// 2: every input file, not the mix alone; 3: the SGC tally carries the mastic's pore pressure
+// (session 6)
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 // A file the scenario reads besides itself: the [mix] file, a clump template.
 struct InputFile {

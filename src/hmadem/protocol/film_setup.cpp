@@ -81,6 +81,16 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   report.slipCompaction =
       reader.number("contact.film.slip_compaction", Range::closed(0.0, 10.0), 0.0);
 
+  if (reader.has("contact.film.slip_compaction_decay") && !(report.slipCompaction > 0.0)) {
+    throw InputError(
+        reader.context("contact.film.slip_compaction_decay", "only with slip_compaction > 0"),
+        "a fall-off of a slip compaction the film does not have");
+  }
+  report.slipCompactionDecay =
+      reader.has("contact.film.slip_compaction_decay")
+          ? reader.number("contact.film.slip_compaction_decay", Range::openClosed(0.0, 1.0))
+          : 0.0;
+
   StoneCoreParameters core;
   core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",
                                          Range::closed(1e-3, 1e3), core.youngsModulus_GPa);
@@ -95,7 +105,8 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   report.coreFrictionAngle_deg = core.friction_angle_deg;
 
   const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um,
-                                  report.yieldStress_kPa * units::kPa, report.slipCompaction};
+                                  report.yieldStress_kPa * units::kPa, report.slipCompaction,
+                                  report.slipCompactionDecay};
   return {CoatedStoneLaw(mastic, film, core), CoatedStoneLaw(wallMastic, film, wallCore), report};
 }
 
@@ -110,6 +121,9 @@ nlohmann::json filmJson(const FilmReport& film) {
           {"yield_stress_kPa", film.yieldStress_kPa > 0.0 ? nlohmann::json(film.yieldStress_kPa)
                                                           : nlohmann::json(nullptr)},
           {"slip_compaction", film.slipCompaction},
+          {"slip_compaction_decay", film.slipCompactionDecay > 0.0
+                                        ? nlohmann::json(film.slipCompactionDecay)
+                                        : nlohmann::json(nullptr)},
           {"core_youngs_modulus_GPa", film.coreModulus_GPa},
           {"core_friction_angle_deg", film.coreFrictionAngle_deg}};
 }
@@ -118,14 +132,18 @@ std::string filmLogLine(const FilmReport& film) {
   if (!film.enabled)
     return "contact: no mastic film (the Burgers law acts from the spheres' surfaces)";
   return fmt::format(
-      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}){}{}; stone "
-      "core "
+      "contact: mastic film {:.1f} µm on each stone ({}), residual {:.2f} µm ({}){}{}; stone core "
       "E = {:g} GPa, friction {:.2f}°",
       film.thickness_um, film.thicknessSource, film.residual_um, film.residualSource,
       film.yieldStress_kPa > 0.0 ? fmt::format(", yields at {:g} kPa", film.yieldStress_kPa)
                                  : std::string(),
-      film.slipCompaction > 0.0 ? fmt::format(", compacts by {:g} of the slip", film.slipCompaction)
-                                : std::string(),
+      film.slipCompaction > 0.0
+          ? fmt::format(
+                ", compacts by {:g} of the slip{}", film.slipCompaction,
+                film.slipCompactionDecay > 0.0
+                    ? fmt::format(" (falling off as e^(-used/{:g}))", film.slipCompactionDecay)
+                    : std::string())
+          : std::string(),
       film.coreModulus_GPa, film.coreFrictionAngle_deg);
 }
 

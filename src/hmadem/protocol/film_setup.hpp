@@ -33,6 +33,7 @@ struct FilmReport {
   double shellFraction = 1.0;  // of the mastic held as the shell (1 unless a mastic shell says so)
   double yieldStress_kPa = 0.0;                 // σ_y of the film; 0: it does not yield
   double slipCompaction = 0.0;                  // β of the film; 0: slip does not compact it
+  double slipCompactionDecay = 0.0;             // θ0 of its fall-off; 0: none
   std::string thicknessSource, residualSource;  // "scenario" or how the mix gave it
   double coreModulus_GPa = 0.0, coreFrictionAngle_deg = 0.0;
 };

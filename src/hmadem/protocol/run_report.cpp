@@ -40,7 +40,7 @@ nlohmann::json masticPoresJson(const std::optional<mix::MasticPores>& pores,
 std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores) {
   if (!pores) return "no mastic pore pressure";
   return fmt::format(
-      "the mastic's pore pressure on the platen below {:g} % air voids (K = {:g} GPa)",
+      "the mastic's pore pressure on the plate below {:g} % air voids (K = {:g} GPa)",
       pores->floorAirVoids_pct, pores->bulkModulus_GPa);
 }
 

@@ -74,7 +74,7 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
   };
   protocol.stages = [&](Simulation& sim, io::RunOutput& output) {
     // The mastic fills the pores between these stones (eq. 4-1's V_CA).
-    if (definition.mix.pores) sgc.servo.coarseVolume_m3 = solidVolume_m3(sim.scene());
+    if (definition.mix.pores) sgc.servo.pores.coarseVolume_m3 = solidVolume_m3(sim.scene());
     return sgcStages(sgc, frame, output, tally);
   };
   protocol.summarize = [&](nlohmann::json& json, const StagesOutcome& outcome) {
