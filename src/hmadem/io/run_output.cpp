@@ -72,8 +72,8 @@ void RunOutput::warn(std::string_view kind, std::string_view key, const std::str
   }
 }
 
-void RunOutput::setDensityCheck(double fineToCoarse, double binderToCoarse,
-                                std::string overlapKey, double allowance_pct) {
+void RunOutput::setDensityCheck(double fineToCoarse, double binderToCoarse, std::string overlapKey,
+                                double allowance_pct) {
   densityAllowance_pct_ = allowance_pct;
   fineToCoarse_ = fineToCoarse;
   binderToCoarse_ = binderToCoarse;
