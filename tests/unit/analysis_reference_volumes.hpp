@@ -12,6 +12,10 @@
 namespace hmadem::analysis::reference {
 
 // Integrates f over [a, b] split at `cuts`, with tanh–sinh (robust to endpoint singularities).
+// Pieces narrower than 1e-12 of [a, b] are skipped: a cut that falls a rounding error from an
+// end leaves a sliver on which Boost's tanh_sinh asserts (`m_abscissas[0][max_left_position] <
+// 0`, found by the debug build; boostorg/math issues #108, #155 are of the same kind), and its
+// integral is below 1e-12 of the whole.
 template <class F>
 double integratePieces(F f, double a, double b, std::vector<double> cuts) {
   cuts.push_back(a);
@@ -22,7 +26,7 @@ double integratePieces(F f, double a, double b, std::vector<double> cuts) {
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double lo = std::max(cuts[i], a);
     const double hi = std::min(cuts[i + 1], b);
-    if (hi > lo) total += integrator.integrate(f, lo, hi, 1e-13);
+    if (hi - lo > 1e-12 * (b - a)) total += integrator.integrate(f, lo, hi, 1e-13);
   }
   return total;
 }
