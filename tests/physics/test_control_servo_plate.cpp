@@ -153,7 +153,6 @@ TEST(ServoPlate, TheMasticsPorePressureStopsThePlatenWhereThePoresAreFull) {
     p.pores.pores.floorAirVoids_pct = floor_pct;
     p.pores.pores.bulkModulus_GPa = 0.01;  // soft, so the closed form's height differs from full
     p.pores.coarseVolume_m3 = coarse;
-    p.pores.area_m2 = p.area_m2;
     const control::ServoPlate servo(1, p);
     sim.addWallDriver(servo);
     const Window w = holdPressure(sim, servo, 20000, 1000);

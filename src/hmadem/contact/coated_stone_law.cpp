@@ -28,13 +28,13 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
            fmt::format("0 <= residual < thickness ({:g} µm)", film.thickness_m / units::um),
            fmt::format("residual film is {:g} µm", film.residual_m / units::um));
   if (!(film.yieldStress_Pa >= 0.0) || !std::isfinite(film.yieldStress_Pa))
-    reject("contact.film.yield_stress_kPa", "> 0",
+    reject("contact.film.yield_stress_kPa", "> 0 (0: the film does not yield)",
            fmt::format("film yield stress is {:g} kPa", film.yieldStress_Pa / units::kPa));
   if (!(film.slipCompaction >= 0.0) || !std::isfinite(film.slipCompaction))
     reject("contact.film.slip_compaction", ">= 0",
            fmt::format("film slip compaction is {:g}", film.slipCompaction));
   if (!(film.slipCompactionDecay >= 0.0 && film.slipCompactionDecay <= 1.0))
-    reject("contact.film.slip_compaction_decay", "0 < θ0 <= 1",
+    reject("contact.film.slip_compaction_decay", "0 < θ0 <= 1 (0: no fall-off)",
            fmt::format("slip compaction decay is {:g}", film.slipCompactionDecay));
   const double stiffness =
       mastic.scaleWithRadii ? core.youngsModulus_GPa * units::GPa : core.stiffness_N_per_m;

@@ -11,7 +11,10 @@ double ServoPlateParameters::targetForce_N() const {
 }
 
 ServoPlate::ServoPlate(std::size_t wall, ServoPlateParameters parameters)
-    : wall_(wall), parameters_(parameters) {}
+    : wall_(wall), parameters_(parameters) {
+  parameters_.pores.area_m2 = parameters_.area_m2;  // the specimen under the platen
+  parameters_.pores.base_m = parameters_.base_m;
+}
 
 double ServoPlate::porePressure_Pa(const Scene& scene) const {
   return parameters_.pores.pressure_Pa(scene.walls[wall_]);

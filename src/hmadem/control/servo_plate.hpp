@@ -34,8 +34,8 @@ struct ServoPlateParameters {
   // compression below the target as the gyration's is (see sgc_run.cpp).
   double maxStrainRate_1_s = 0.0;
   double base_m = 0.0;  // height of the specimen's base (the bottom platen)
-  // The mastic's pore pressure on the platen (its area and base the servo's; off while its
-  // coarseVolume_m3 is 0).
+  // The mastic's pore pressure on the platen (the servo gives it its area and base; off while
+  // its coarseVolume_m3 is 0).
   MasticPoreLoad pores;
   double targetForce_N() const;  // pressure × area
 };

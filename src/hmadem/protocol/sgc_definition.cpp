@@ -30,11 +30,7 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
       reader.number("sgc.servo_max_speed_mm_s", Range::open(0.0, 1e4), s.maxSpeed_mm_s);
   s.area_m2 = scene.mold.crossSection_m2();
   // The mastic's volume limit (its coarse volume is the specimen's, set when the stages start).
-  if (scene.mix.pores) {
-    s.pores.pores = *scene.mix.pores;
-    s.pores.area_m2 = s.area_m2;
-    s.pores.base_m = s.base_m;
-  }
+  if (scene.mix.pores) s.pores.pores = *scene.mix.pores;
   d.explicitStrainRate = reader.has("sgc.servo_max_strain_rate_1_s");
   s.maxStrainRate_1_s =
       reader.number("sgc.servo_max_strain_rate_1_s", Range::nonNegative(), s.maxStrainRate_1_s);
