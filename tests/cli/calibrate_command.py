@@ -22,7 +22,9 @@ hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("calibrate_command")
 
 write("mix.toml", GAP_GRADED_MIX)
-write("sgc.toml", small_sgc_scenario(seed=3, gyrations=4, n_ini=2, n_des=3, n_max=4))
+# N_max beyond the 4 gyrations run, as in examples/lab: a calibration reads the curve to the last
+# laboratory reading, so its runs need not reach N_max (they failed for it before session 7).
+write("sgc.toml", small_sgc_scenario(seed=3, gyrations=4, n_ini=2, n_des=3, n_max=6))
 KEY = "contact.burgers.friction_angle_deg"
 
 

@@ -7,7 +7,8 @@ platen once the eq. 4-1 air voids reach their floor (src/hmadem/mix/mastic_pores
 goes below it by more than the mastic's own compression (600 kPa / 2 GPa of the mastic: about 0.02
 points) and the servo's band: tolerance 0.1 point. Also: the curve's mastic_pressure_kPa column and
 summary.json's mastic_pores, a floor of 3 %, the same run with the pressure off going negative
-(the case tested), and bad values exiting 2 before any work."""
+(the case tested), the film's slip compaction into the air voids (`slip_compaction_air_exponent`)
+slower than without it, and bad values exiting 2 before any work."""
 import csv
 import json
 import os
@@ -71,10 +72,31 @@ check(summary.get("mastic_pores", {}).get("enabled") is False, "summary.json say
 check("impossible_density" in [k["kind"] for k in summary.get("warnings", {}).get("kinds", [])],
       "without it, the impossible density is warned")
 
+# The film's slip compaction flowing into the air voids (`slip_compaction_air_exponent` m): the
+# platen hands the law the pores' air share φ < 1 each step, so the rate β·φ^m lies below β's
+# alone. With the film's usual friction (26.6°) the specimen stays far from its floor in two
+# gyrations: the air voids at N = 2 must order as β alone < β with m < no slip compaction.
+usual = "contact.burgers.friction_angle_deg=26.565", "sgc.gyrations=2"
+at2 = {}
+for name, sets in (("no-slip", ()), ("slip", ("contact.film.slip_compaction=3",)),
+                   ("slip-air", ("contact.film.slip_compaction=3",
+                                 "contact.film.slip_compaction_air_exponent=2"))):
+    rows, summary = run(name, *usual, *sets)
+    at2[name] = float(rows[-1]["air_voids_pct"]) if len(rows) == 3 else None
+    if name == "slip-air":
+        film = summary.get("film", {})
+        check(film.get("slip_compaction_air_exponent") == 2.0,
+              f"summary.json film has the air exponent ({film})")
+        log = open(f"{name}/log.txt").read() if os.path.isfile(f"{name}/log.txt") else ""
+        check("pore air share" in log, "log.txt names the film's outflow into the air voids")
+check(None not in at2.values() and at2["slip"] < at2["slip-air"] < at2["no-slip"],
+      f"air voids at N = 2: slip compaction < with the air exponent < none ({at2})")
 
-def expect2(setting, key):
+
+def expect2(setting, key, *more):
     subprocess.run(["rm", "-rf", "bad"])
-    r = run_command(hmadem, "run", scenario, "-o", "bad", "--set", setting)
+    args = [a for s in (setting, *more) for a in ("--set", s)]
+    r = run_command(hmadem, "run", scenario, "-o", "bad", *args)
     check(r.returncode == 2, f"{setting}: exit 2 (got {r.returncode})")
     check(key in r.stderr, f"{setting}: the message names {key} ({r.stderr.strip()[:300]})")
     check(not os.path.exists("bad/curve.csv"), f"{setting}: nothing written")
@@ -83,4 +105,8 @@ def expect2(setting, key):
 expect2("mix.mastic_bulk_modulus_GPa=0", "mix.mastic_bulk_modulus_GPa")
 expect2("mix.air_voids_floor_pct=40", "mix.air_voids_floor_pct")
 expect2("mix.air_voids_floor_pct=-1", "mix.air_voids_floor_pct")
+AIR = "contact.film.slip_compaction_air_exponent"
+expect2(f"{AIR}=2", AIR)  # without a slip compaction
+expect2(f"{AIR}=2", AIR, "contact.film.slip_compaction=1", "mix.pore_pressure=false")  # no pores
+expect2(f"{AIR}=0", AIR, "contact.film.slip_compaction=1")
 check.finish()

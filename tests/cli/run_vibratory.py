@@ -141,6 +141,10 @@ cases = [
     (SCENARIO.replace("vibrators = 2", "vibrators = 0"), ["vibratory.vibrators"]),
     (SCENARIO.replace("speed_vpm = 3600.0", "speed_rpm = 3600.0"), ["vibratory.speed_rpm"]),
     (SCENARIO.replace("[vibratory]", "[vibratory]\nhead_mass_kg = 0.0"), ["vibratory.head_mass_kg"]),
+    # The film's outflow into the air voids needs the pores' air share, which only the SGC hands it.
+    (SCENARIO.replace("[settle]", "[contact.film]\nslip_compaction = 1.0\n"
+                                  "slip_compaction_air_exponent = 2.0\n[settle]"),
+     ["contact.film.slip_compaction_air_exponent", "vibratory head"]),
 ]
 for k, (text, words) in enumerate(cases):
     name = write(f"bad{k}.toml", text)

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "hmadem/contact/coated_stone_law.hpp"
@@ -171,6 +173,47 @@ TEST(CoatedStone, SlipCompactsTheFilmByTheDistanceNotTheTime) {
   const double f0 = still.lastForce;
   for (int n = 0; n < 10000; ++n) still.step(-gap + compression);
   EXPECT_NEAR(still.lastForce, f0, 1e-6 * f0);  // held without slip: no compaction
+}
+
+// With an air exponent m the same slide compacts by β·φ^m·(r/a)·S, φ the pores' air share the
+// platen hands the law (control::FilmOutflow); before any φ (the settle) slip does not compact.
+// The closed form of the test above within 1e-3, at φ = 0.5 and m = 2 (a quarter of the rate), and
+// φ = 0 (full pores) or no φ yet: the force of a film held without slip.
+TEST(CoatedStone, SlipCompactionFlowsIntoTheAirVoids) {
+  BurgersLawParameters mastic;
+  mastic.eta1_MPa_s = 1e9;
+  mastic.eta2_MPa_s = 0.01;
+  const double gap = 0.8e-3, compression = 0.2e-3, allowance = 0.78e-3, slide = 1e-3;
+  const double remaining = (allowance - compression) / allowance;
+  const auto slid = [&](std::optional<double> share) {
+    MasticFilmParameters film{0.4e-3, 10e-6};
+    film.slipCompaction = 0.1;
+    film.slipCompactionAirExponent = 2.0;
+    CoatedStoneLaw law(mastic, film, StoneCoreParameters{});
+    if (share) law.setPoreAirShare(*share);
+    FilmDrive drive(law, 1e-4, gap);
+    for (int n = 1; n <= 10000; ++n) drive.step(-gap + compression * n / 10000);
+    for (int n = 0; n < 1000; ++n) drive.step(-gap + compression);
+    const double f0 = drive.lastForce;
+    for (int n = 0; n < 10000; ++n) drive.step(-gap + compression, slide / 10000);
+    EXPECT_GE(drive.work, 0.0);
+    return std::pair{f0, drive.lastForce};
+  };
+  const auto [f0, quarter] = slid(0.5);
+  EXPECT_NEAR(quarter, f0 * (1.0 - 0.1 * 0.25 * remaining * slide / compression), 1e-3 * f0);
+  for (const std::optional<double> share : {std::optional<double>(0.0), std::optional<double>()}) {
+    const auto [held, after] = slid(share);
+    EXPECT_NEAR(after, held, 1e-6 * held) << share.has_value();
+  }
+  MasticFilmParameters bad{0.4e-3, 10e-6};
+  bad.slipCompaction = 0.1;
+  bad.slipCompactionAirExponent = 11.0;
+  try {
+    const CoatedStoneLaw law(mastic, bad, StoneCoreParameters{});
+    ADD_FAILURE() << "an air exponent of 11 was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.context().key, "contact.film.slip_compaction_air_exponent");
+  }
 }
 
 // Five 10 mm stones in a column on a plane, pushed down by a constant force on the top one.

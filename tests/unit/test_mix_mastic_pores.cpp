@@ -1,5 +1,6 @@
 // The mastic's pore pressure (mix/mastic_pores.hpp): zero while the pores between the stones hold
-// the mastic, u = K·(V_mastic − V_pores)/V_mastic beyond, and its slope for the servo. Exact
+// the mastic, u = K·(V_mastic − V_pores)/V_mastic beyond, and its slope for the servo; the air
+// share of the pores the film's outflow goes into. Exact
 // arithmetic on chosen volumes: the tolerances are rounding.
 
 #include <gtest/gtest.h>
@@ -49,6 +50,19 @@ TEST(MasticPores, TheFloorIsAirTheMasticCannotFill) {
 
 TEST(MasticPores, CompressionAllowanceIsOneMegapascalOverK) {
   EXPECT_NEAR(masticCompressionAllowance_pct(mastic()), 0.05, 1e-15);  // 100 · 1 MPa / 2 GPa
+}
+
+TEST(MasticPores, TheAirShareOfThePores) {
+  // 2.5 m³ hold 1.5 m³ of pores, 0.85 of them mastic: 0.65 / 1.5 air.
+  EXPECT_NEAR(poreAirShare(mastic(), 1.0, 2.5), 0.65 / 1.5, 1e-15);
+  EXPECT_NEAR(poreAirShare(mastic(), 1.0, 1.85), 0.0, 1e-15);  // just full: the pressure starts
+  EXPECT_EQ(poreAirShare(mastic(), 1.0, 1.5), 0.0);            // squeezed beyond: still none
+  EXPECT_EQ(poreAirShare(mastic(), 1.0, 0.9), 0.0);            // no pores at all
+  // The floor's trapped air is no room: with 2 %, 0.98·2.5 − 1 = 1.45 m³ of pores.
+  EXPECT_NEAR(poreAirShare(mastic(2.0), 1.0, 2.5), 0.6 / 1.45, 1e-15);
+  MasticPores none;
+  none.ratios = {0.0, 0.0};
+  EXPECT_EQ(poreAirShare(none, 1.0, 2.0), 1.0);  // no mastic: the pores are all air
 }
 
 TEST(MasticPores, NoMasticNoPressure) {

@@ -36,6 +36,9 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
   if (!(film.slipCompactionDecay >= 0.0 && film.slipCompactionDecay <= 1.0))
     reject("contact.film.slip_compaction_decay", "0 < θ0 <= 1 (0: no fall-off)",
            fmt::format("slip compaction decay is {:g}", film.slipCompactionDecay));
+  if (!(film.slipCompactionAirExponent >= 0.0 && film.slipCompactionAirExponent <= 10.0))
+    reject("contact.film.slip_compaction_air_exponent", "0 < m <= 10 (0: none)",
+           fmt::format("slip compaction air exponent is {:g}", film.slipCompactionAirExponent));
   const double stiffness =
       mastic.scaleWithRadii ? core.youngsModulus_GPa * units::GPa : core.stiffness_N_per_m;
   if (!(stiffness > 0.0) || !std::isfinite(stiffness))
@@ -50,6 +53,12 @@ CoatedStoneLaw::CoatedStoneLaw(const BurgersLawParameters& mastic, const MasticF
   coreStiffness_ = stiffness;
   coreShearRatio_ = 1.0 / (2.0 * (1.0 + core.poisson));
   coreFriction_ = std::tan(core.friction_angle_deg * units::deg);
+  slipOutflow_ = film.slipCompactionAirExponent > 0.0 ? 0.0 : 1.0;
+}
+
+void CoatedStoneLaw::setPoreAirShare(double share) {
+  if (film_.slipCompactionAirExponent > 0.0)
+    slipOutflow_ = std::pow(std::clamp(share, 0.0, 1.0), film_.slipCompactionAirExponent);
 }
 
 double CoatedStoneLaw::maxStiffness(double sumRadii) const {

@@ -50,6 +50,13 @@
 // Δu_p = β·(r/a)·e^{−(δ_f/a)/θ0}·|Δs_t|: the free-volume form of granular compaction (the rate
 // falls as the packing tightens), whose film thins as θ0·ln(1 + βs/θ0) with the slip s while
 // r ≈ a, a logarithm of the work done on it rather than a straight line.
+// With an air exponent m (`slip_compaction_air_exponent`) the mastic squeezed out must find air to
+// flow into: the rate is also multiplied by φ^m, φ the share of the specimen's pores still air
+// (mix::poreAirShare, 1 − the VFA of the coarse skeleton's pores), which a wall driver
+// (control::FilmOutflow) hands the law each step from the platen's height. The compaction slows as
+// the mastic fills the pores and stops where the pore pressure starts; until a driver gives φ (the
+// SGC's gyrations give it, its settle and preload do not) the film does not compact by slip.
+// φ is the same for every contact (mean-field, as the pore pressure).
 //
 // Hot per-contact state: ContactHistory (104 bytes): the film's Burgers state as BurgersLaw keeps
 // it, with `overlap` = δ_f of the previous step, and coreShear for the stone contact.
@@ -66,6 +73,8 @@ struct MasticFilmParameters {
   double yieldStress_Pa = 0.0;  // σ_y of the film (> 0), or 0: the film does not yield
   double slipCompaction = 0.0;  // β ≥ 0: film thinned per unit of slip, at first touch; 0: none
   double slipCompactionDecay = 0.0;  // θ0 in (0, 1]: its exponential fall-off; 0: none
+  // m > 0: the rate × φ^m (φ the air share of the pores); 0: none
+  double slipCompactionAirExponent = 0.0;
 };
 
 struct StoneCoreParameters {
@@ -98,6 +107,11 @@ class CoatedStoneLaw {
   const StoneCoreParameters& core() const { return core_; }
   const BurgersLaw& mastic() const { return mastic_; }
 
+  // The share φ of the specimen's pores still air (control::FilmOutflow, each step); with an air
+  // exponent the slip compaction goes as φ^m, without one φ changes nothing.
+  void setPoreAirShare(double share);
+  double slipOutflow() const { return slipOutflow_; }  // φ^m (1 without an air exponent)
+
   detail::BurgersStep step(double dt) const { return mastic_.step(dt); }
   ContactForce force(const ContactGeometry& g, ContactHistory& h, double dt) const {
     return force(g, h, step(dt));
@@ -120,6 +134,7 @@ class CoatedStoneLaw {
   double coreStiffness_ = 0.0;   // K_c per unit of scale
   double coreShearRatio_ = 0.0;  // 1/(2(1 + ν_c))
   double coreFriction_ = 0.0;    // tan φ_c
+  double slipOutflow_ = 1.0;     // φ^m; 0 with an air exponent until a platen gives φ
 };
 
 // Closed form of the film's creep under a constant force F applied at t = 0 (the contact-form
@@ -155,7 +170,7 @@ inline ContactForce CoatedStoneLaw::force(const ContactGeometry& g, ContactHisto
     if (film_.slipCompaction > 0.0 && fluidity > 0.0) {
       const Vec3& n = g.normal;
       const Vec3 slip = (g.relativeVelocity - g.relativeVelocity.dot(n) * n) * c.dt;
-      double rate = film_.slipCompaction * fluidity;
+      double rate = film_.slipCompaction * fluidity * slipOutflow_;
       if (film_.slipCompactionDecay > 0.0)
         rate *= std::exp(-(1.0 - fluidity) / film_.slipCompactionDecay);
       flow = rate * slip.norm();

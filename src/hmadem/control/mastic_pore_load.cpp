@@ -23,4 +23,16 @@ double MasticPoreLoad::stiffness_N_per_m(const Wall& plate) const {
                                             specimenVolume_m3(plate, *this));
 }
 
+double MasticPoreLoad::airShare(const Wall& plate) const {
+  if (!(coarseVolume_m3 > 0.0)) return 1.0;
+  return mix::poreAirShare(pores, coarseVolume_m3, specimenVolume_m3(plate, *this));
+}
+
+void FilmOutflow::operator()(Scene& scene) const {
+  const double share = load.airShare(scene.walls[wall]);
+  for (ContactModel* law : {&scene.particleLaw, &scene.wallLaw}) {
+    if (auto* coated = std::get_if<CoatedStoneLaw>(law)) coated->setPoreAirShare(share);
+  }
+}
+
 }  // namespace hmadem::control

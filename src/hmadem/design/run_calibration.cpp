@@ -194,7 +194,7 @@ int runCalibration(const CalibrationOptions& given) {
     if (ranks.rank() == 0) dropStaleRuns(specs, points, o.outputDir);
     ranks.barrier();
     const BatchOutcome batch =
-        runBatch(specs, {o.executable, o.outputDir, o.jobs}, ranks, "calibrate");
+        runBatch(specs, {o.executable, o.outputDir, o.jobs, {}}, ranks, "calibrate");
     if (batch.stopSignal != 0) return batch.stopSignal;
     for (std::size_t k = 0; k < xs.size(); ++k) {
       const std::string folder = study::specimenDir(o.outputDir, specs[k]);

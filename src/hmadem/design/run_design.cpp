@@ -153,8 +153,8 @@ int runDesign(const DesignOptions& given) {
   fmt::print("design: {} trial binder contents, {}; N_ini {}, N_des {}, N_max {}\n", trials.size(),
              o.mixFile, counts.nIni, counts.nDes, counts.nMax);
   std::fflush(stdout);
-  const BatchOutcome batch =
-      runBatch(specimens, {o.executable, o.outputDir, o.jobs}, ranks, "design");
+  const BatchOutcome batch = runBatch(
+      specimens, {o.executable, o.outputDir, o.jobs, {"n_ini", "n_des", "n_max"}}, ranks, "design");
   if (batch.stopSignal != 0) {
     fmt::print(stderr,
                "hmadem: design stopped by {}; continue with the same command and --resume\n",

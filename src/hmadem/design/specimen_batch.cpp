@@ -22,10 +22,10 @@ void finishSpecimen(study::SpecimenRunResult& r, const BatchSettings& settings) 
   try {
     const std::optional<nlohmann::json> summary = study::finishedSummary(r, tmp);
     if (!summary) return;
-    for (const char* key : {"n_ini", "n_des", "n_max"}) {
+    for (const std::string& key : settings.requiredSummaryKeys) {
       if (!summary->contains(key) || !(*summary)[key].is_object()) {
         r.exitCode = 1;
-        r.message = std::string("summary.json has no ") + key + " (the run stopped before it)";
+        r.message = "summary.json has no " + key + " (the run stopped before it)";
         return;
       }
     }

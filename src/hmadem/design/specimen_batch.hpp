@@ -2,7 +2,8 @@
 // The virtual specimens of a design or a calibration round, run with the study machinery
 // (study/specimen_runner.hpp): each an independent `hmadem run` of this program into
 // specimens/<name>.tmp, renamed to specimens/<name> once its summary.json says "done" and holds
-// %G_mm at N_ini, N_des and N_max, so that a folder can be resumed; across machines under
+// what the batch reads (a design: %G_mm at N_ini, N_des and N_max), so that a folder can be
+// resumed; across machines under
 // `mpirun` (study/rank_group.hpp: rank r runs specimens k with k % N == r, then every rank waits
 // for the others, so that all of them read the same finished batch).
 
@@ -18,6 +19,9 @@ struct BatchSettings {
   std::string executable;  // this program
   std::string dir;         // the design or calibration folder (specimens/, logs/)
   int jobs = 0;            // 0: the core count (one rank), 1 per rank under mpirun
+  // summary.json objects a finished run must hold ("n_ini", ...); a run without one failed. A
+  // calibration reads the curve, not these: a lab curve to N = 50 needs no run to N_max.
+  std::vector<std::string> requiredSummaryKeys;
 };
 
 struct BatchOutcome {

@@ -36,4 +36,10 @@ double masticPoreStiffness_Pa_per_m3(const MasticPores& pores, double coarseVolu
 // mastic shrinks by 1 MPa / K, at most that share of the specimen. 0.05 points at K = 2 GPa.
 double masticCompressionAllowance_pct(const MasticPores& pores);
 
+// The share of the pores (V_pores above) that is still air, V_air/V_pores = max(0, V_pores −
+// V_mastic)/V_pores, in [0, 1]: where the mastic squeezed from between two stones can still go
+// (the film's outflow, CoatedStoneLaw's slip compaction with an air exponent). 1 − the VFA of the
+// coarse skeleton's pores; 0 once the mastic fills them (where u starts) or when there are none.
+double poreAirShare(const MasticPores& pores, double coarseVolume_m3, double specimenVolume_m3);
+
 }  // namespace hmadem::mix

@@ -91,6 +91,16 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
           ? reader.number("contact.film.slip_compaction_decay", Range::openClosed(0.0, 1.0))
           : 0.0;
 
+  if (reader.has("contact.film.slip_compaction_air_exponent") && !(report.slipCompaction > 0.0)) {
+    throw InputError(reader.context("contact.film.slip_compaction_air_exponent",
+                                    "only with slip_compaction > 0"),
+                     "an outflow into the air voids of a slip compaction the film does not have");
+  }
+  report.slipCompactionAirExponent =
+      reader.has("contact.film.slip_compaction_air_exponent")
+          ? reader.number("contact.film.slip_compaction_air_exponent", Range::openClosed(0.0, 10.0))
+          : 0.0;
+
   StoneCoreParameters core;
   core.youngsModulus_GPa = reader.number("contact.core.youngs_modulus_GPa",
                                          Range::closed(1e-3, 1e3), core.youngsModulus_GPa);
@@ -104,10 +114,19 @@ CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLaw
   report.coreModulus_GPa = core.youngsModulus_GPa;
   report.coreFrictionAngle_deg = core.friction_angle_deg;
 
-  const MasticFilmParameters film{report.thickness_um * units::um, report.residual_um * units::um,
-                                  report.yieldStress_kPa * units::kPa, report.slipCompaction,
-                                  report.slipCompactionDecay};
+  const MasticFilmParameters film{
+      report.thickness_um * units::um,     report.residual_um * units::um,
+      report.yieldStress_kPa * units::kPa, report.slipCompaction,
+      report.slipCompactionDecay,          report.slipCompactionAirExponent};
   return {CoatedStoneLaw(mastic, film, core), CoatedStoneLaw(wallMastic, film, wallCore), report};
+}
+
+void requireFilmOutflow(io::ScenarioReader& reader, const FilmReport& film,
+                        const std::string& whyNot) {
+  if (!(film.slipCompactionAirExponent > 0.0) || whyNot.empty()) return;
+  throw InputError(reader.context("contact.film.slip_compaction_air_exponent",
+                                  "only in an SGC run with [mix] pore_pressure = true"),
+                   whyNot);
 }
 
 nlohmann::json filmJson(const FilmReport& film) {
@@ -124,6 +143,9 @@ nlohmann::json filmJson(const FilmReport& film) {
           {"slip_compaction_decay", film.slipCompactionDecay > 0.0
                                         ? nlohmann::json(film.slipCompactionDecay)
                                         : nlohmann::json(nullptr)},
+          {"slip_compaction_air_exponent", film.slipCompactionAirExponent > 0.0
+                                               ? nlohmann::json(film.slipCompactionAirExponent)
+                                               : nlohmann::json(nullptr)},
           {"core_youngs_modulus_GPa", film.coreModulus_GPa},
           {"core_friction_angle_deg", film.coreFrictionAngle_deg}};
 }
@@ -139,9 +161,13 @@ std::string filmLogLine(const FilmReport& film) {
                                  : std::string(),
       film.slipCompaction > 0.0
           ? fmt::format(
-                ", compacts by {:g} of the slip{}", film.slipCompaction,
+                ", compacts by {:g} of the slip{}{}", film.slipCompaction,
                 film.slipCompactionDecay > 0.0
                     ? fmt::format(" (falling off as e^(-used/{:g}))", film.slipCompactionDecay)
+                    : std::string(),
+                film.slipCompactionAirExponent > 0.0
+                    ? fmt::format(" times (pore air share)^{:g} under the platen",
+                                  film.slipCompactionAirExponent)
                     : std::string())
           : std::string(),
       film.coreModulus_GPa, film.coreFrictionAngle_deg);

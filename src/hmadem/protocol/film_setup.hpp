@@ -34,6 +34,7 @@ struct FilmReport {
   double yieldStress_kPa = 0.0;                 // σ_y of the film; 0: it does not yield
   double slipCompaction = 0.0;                  // β of the film; 0: slip does not compact it
   double slipCompactionDecay = 0.0;             // θ0 of its fall-off; 0: none
+  double slipCompactionAirExponent = 0.0;       // m of its outflow into the air voids; 0: none
   std::string thicknessSource, residualSource;  // "scenario" or how the mix gave it
   double coreModulus_GPa = 0.0, coreFrictionAngle_deg = 0.0;
 };
@@ -51,6 +52,12 @@ struct CoatedStoneLaws {
 CoatedStoneLaws readCoatedStoneLaws(io::ScenarioReader& reader, const BurgersLawParameters& mastic,
                                     const BurgersLawParameters& wallMastic,
                                     const FilmDefaults& defaults);
+
+// A film with `slip_compaction_air_exponent` needs a compactor that hands it the pores' air share
+// (control::FilmOutflow: the SGC with the mastic's pores). Throws InputError naming the key, with
+// `whyNot` as the reason, when the film has one and `whyNot` is not empty.
+void requireFilmOutflow(io::ScenarioReader& reader, const FilmReport& film,
+                        const std::string& whyNot);
 
 nlohmann::json filmJson(const FilmReport& film);
 std::string filmLogLine(const FilmReport& film);

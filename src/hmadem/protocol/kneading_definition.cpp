@@ -18,6 +18,9 @@ double KneadingDefinition::plateArea_m2() const {
 
 KneadingDefinition readKneading(io::ScenarioReader& reader, const SceneDefinition& scene) {
   KneadingDefinition d;
+  requireFilmOutflow(reader, scene.film,
+                     "the kneading plate does not hand the film the pores' air share (only the "
+                     "SGC platen does)");
   if (scene.mold.shape != MoldShape::Box) {
     throw InputError(
         reader.context("mold.shape", "box"),

@@ -31,6 +31,11 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   s.area_m2 = scene.mold.crossSection_m2();
   // The mastic's volume limit (its coarse volume is the specimen's, set when the stages start).
   if (scene.mix.pores) s.pores.pores = *scene.mix.pores;
+  d.filmOutflow = scene.film.slipCompactionAirExponent > 0.0;
+  requireFilmOutflow(reader, scene.film,
+                     scene.mix.pores ? ""
+                                     : "the film's outflow into the air voids needs the mastic's "
+                                       "pores: a [mix] file with pore_pressure = true");
   d.explicitStrainRate = reader.has("sgc.servo_max_strain_rate_1_s");
   s.maxStrainRate_1_s =
       reader.number("sgc.servo_max_strain_rate_1_s", Range::nonNegative(), s.maxStrainRate_1_s);

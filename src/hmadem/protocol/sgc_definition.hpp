@@ -28,6 +28,9 @@ struct SgcDefinition {
   double warnInertialNumber = 1e-2;
   double warnKineticToWork = 1e-2;
   bool explicitMassScale = false;
+  // The film's slip compaction flows into the air voids: the platen hands it their share
+  // (control::FilmOutflow, from the preload on).
+  bool filmOutflow = false;
   // servo.maxStrainRate_1_s came from sgc.servo_max_strain_rate_1_s; otherwise sgc_run sets it
   // from the mass scale (quasiStaticStrainRate).
   bool explicitStrainRate = false;

@@ -114,14 +114,24 @@ struct GyrationMeasures {
   Vec3 pivot = Vec3::Zero();
 };
 
-// The gyration's wall driver, from the pose and time it began at.
-void addGyration(Simulation& sim, const control::GyratoryMotionParameters& gyration,
+// The gyration's wall driver, from the pose and time it began at; and, for a film whose slip
+// compaction flows into the air voids, the driver that hands it their share under the platen.
+// The film compacts by slip in the gyrations only: in the preload, the stones' rearrangement
+// (slips of the order of their size) used up the film before N = 0 (docs/validation/sgc.md, "A
+// slip compaction that flows into the air voids").
+void addGyration(Simulation& sim, const SgcDefinition& sgc, const control::ServoPlate& servo,
                  const GyrationMeasures& m) {
-  if (gyration.kinematics == GyrationKinematics::Real) {
-    sim.addWallDriver(control::MoldGyration(kMold, m.start, m.pivot, gyration, m.t0));
-  } else {
-    sim.addWallDriver(control::SeedPlateGyration(kTopPlaten, m.start.orientation, gyration, m.t0));
+  const control::GyratoryMotionParameters& gyration = sgc.gyration;
+  if (gyration.angle_deg > 0.0) {
+    if (gyration.kinematics == GyrationKinematics::Real) {
+      sim.addWallDriver(control::MoldGyration(kMold, m.start, m.pivot, gyration, m.t0));
+    } else {
+      sim.addWallDriver(
+          control::SeedPlateGyration(kTopPlaten, m.start.orientation, gyration, m.t0));
+    }
   }
+  if (sgc.filmOutflow)
+    sim.addWallDriver(control::FilmOutflow{servo.parameters().pores, kTopPlaten});
 }
 
 Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
@@ -141,7 +151,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     const bool real = gyration.kinematics == GyrationKinematics::Real;
     m->start = scene.walls[real ? kMold : kTopPlaten].pose;
     m->pivot = Vec3(0.0, 0.0, 0.5 * platenHeight(scene));  // the specimen's centre
-    if (gyrate) addGyration(sim, gyration, *m);
+    addGyration(sim, sgc, servo, *m);
     m->volume = solidVolume_m3(scene);
     m->pressureSum = servo.pressure_Pa(scene);
     m->previousHeight = platenHeight(scene);
@@ -157,9 +167,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     archive.value(*m);
     archive.value(tally);
   };
-  stage.resume = [=](Simulation& sim) {
-    if (gyrate) addGyration(sim, gyration, *m);
-  };
+  stage.resume = [=, &sgc](Simulation& sim) { addGyration(sim, sgc, servo, *m); };
   stage.afterStep = [=, &tally](const Scene& scene) {
     m->work += wallPower(scene) * scene.dt;
     m->pressureSum += servo.pressure_Pa(scene);

@@ -23,6 +23,9 @@ double VibratoryDefinition::amplitude_N() const {
 
 VibratoryDefinition readVibratory(io::ScenarioReader& reader, const SceneDefinition& scene) {
   VibratoryDefinition d;
+  requireFilmOutflow(reader, scene.film,
+                     "the vibratory head does not hand the film the pores' air share (only the "
+                     "SGC platen does)");
   d.staticPressure_kPa =
       reader.number("vibratory.static_pressure_kPa", Range::open(0.0, 1e5), d.staticPressure_kPa);
   d.eccentricSetting = static_cast<int>(
