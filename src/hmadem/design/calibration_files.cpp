@@ -41,7 +41,8 @@ json calibrationJson(const CalibrationResult& r) {
        "successive response surface: rounds of a face-centred central composite design of runs, "
        "a least-squares quadratic surrogate of the mean squared %G_mm misfit, the next round's "
        "box centred on its minimum and half as wide; a verification run at the last minimum (or "
-       "the search's run there); without a convex surrogate the best run so far"},
+       "the search's run there); without a convex surrogate the best run so far; the answer is "
+       "the verification run, or the search's best run when that fitted better"},
       {"scenario", r.scenarioFile},
       {"lab", r.labFile},
       {"lab_readings", r.labReadings},
@@ -55,9 +56,21 @@ json calibrationJson(const CalibrationResult& r) {
        "it does not include run-to-run (seed) scatter"},
       {"rms_gmm_pct", orNull(r.rms_gmm_pct)},
       {"verification_run", r.verificationRun},
+      {"chosen", r.chosen},
       {"predicted_rms_gmm_pct", orNull(r.predicted_rms_gmm_pct)},
       {"best_run", best ? json(best->name) : json(nullptr)},
       {"runs", runs}};
+}
+
+void preferBestRun(CalibrationResult& r) {
+  for (const CalibrationRun& run : r.runs) {
+    if (run.rms_gmm_pct && (!r.rms_gmm_pct || *run.rms_gmm_pct < *r.rms_gmm_pct)) {
+      r.values = run.values;
+      r.verificationRun = run.name;
+      r.rms_gmm_pct = run.rms_gmm_pct;
+      r.chosen = "best_run";
+    }
+  }
 }
 
 std::string calibrationCsv(const CalibrationResult& r) {

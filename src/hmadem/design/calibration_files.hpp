@@ -27,11 +27,20 @@ struct CalibrationResult {
   std::vector<std::optional<double>> uncertainty;  // standard errors, same units
   std::string verificationRun;                     // the run at `values`
   std::optional<double> rms_gmm_pct;               // of the verification run
-  std::optional<double> predicted_rms_gmm_pct;     // by the last surrogate
+  // "surrogate_minimum": `values` are the last surrogate's minimum; "best_run": a run of the
+  // search fitted better than the run there, and `values` are that run's.
+  std::string chosen = "surrogate_minimum";
+  std::optional<double> predicted_rms_gmm_pct;  // by the last surrogate
   std::size_t labReadings = 0;
   int rounds = 0;
   std::vector<CalibrationRun> runs;  // in the order they were run, verification last
 };
+
+// A quadratic through a curved valley of the misfit can put its minimum beside a better run the
+// search already made (session 7: 20RAP's valley along β ∝ φ^−m): then the answer (`values`,
+// `verificationRun`, `rms_gmm_pct`) becomes the run of least rms and `chosen` "best_run". Its
+// values are a run's, so calibrated.toml still reproduces a run.
+void preferBestRun(CalibrationResult& result);
 
 nlohmann::json calibrationJson(const CalibrationResult& result);
 std::string calibrationCsv(const CalibrationResult& result);

@@ -237,6 +237,7 @@ int runCalibration(const CalibrationOptions& given) {
   result.values = physical(ps, best);
   result.verificationRun = result.runs[verification].name;
   result.rms_gmm_pct = result.runs[verification].rms_gmm_pct;
+  preferBestRun(result);
   const auto& fit = search.lastFit();
   std::optional<Eigen::VectorXd> errors;
   if (fit && fit->surrogate) {
