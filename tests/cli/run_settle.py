@@ -84,6 +84,11 @@ cases = [
     (SCENARIO.replace('protocol = "settle"', 'protocol = "setle"'), ["scenario.protocol", "settle"]),
     (SCENARIO.replace("[contact]", "[contact]\nrestitution = 1.5"), ["contact.restitution", "(0, 1]"]),
     (SCENARIO.replace("max_time_s = 0.4", "max_time_s = 0"), ["settle.max_time_s", "> 0"]),
+    # A film compacting into the air voids needs a platen to give it their share: the SGC only.
+    (SCENARIO.replace("[contact]\nnormal_stiffness_N_per_m = 2.0e4",
+                      '[contact]\nlaw = "burgers"\n[contact.film]\nthickness_um = 100.0\n'
+                      "slip_compaction = 1.0\nslip_compaction_air_exponent = 2.0"),
+     ["contact.film.slip_compaction_air_exponent", "settle has no platen"]),
 ]
 for k, (text, words) in enumerate(cases):
     name = write(f"bad{k}.toml", text)

@@ -110,7 +110,6 @@ class CoatedStoneLaw {
   // The share φ of the specimen's pores still air (control::FilmOutflow, each step); with an air
   // exponent the slip compaction goes as φ^m, without one φ changes nothing.
   void setPoreAirShare(double share);
-  double slipOutflow() const { return slipOutflow_; }  // φ^m (1 without an air exponent)
 
   detail::BurgersStep step(double dt) const { return mastic_.step(dt); }
   ContactForce force(const ContactGeometry& g, ContactHistory& h, double dt) const {

@@ -39,6 +39,9 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
                                     "stages of sgc, vibratory and kneading)"),
                      "size-dependent density scaling does not apply to a settle-only run");
   }
+  requireFilmOutflow(reader, definition.film,
+                     "a settle has no platen to hand the film the pores' air share (only the SGC's "
+                     "gyrations do)");
   reader.finish();  // every key checked before any work starts
 
   io::RunOutput output(options.outputDir, options.force, {}, nullptr, options.resume);
