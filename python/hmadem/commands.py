@@ -174,8 +174,9 @@ def design(mix, scenario, binder_pct, out, n_design=None, target_air_voids_pct=N
 
 class Calibration:
     """A folder written by `hmadem calibrate`: calibration.json's `parameters` {key: value},
-    `uncertainty` {key: standard error or None}, `rms_gmm_pct` (of the verification run),
-    `runs` (list of dicts), `verification_run`; `table` is calibration.csv by column (name as
+    `uncertainty` {key: standard error or None}, `rms_gmm_pct` (of the run at `parameters`),
+    `runs` (list of dicts), `verification_run` (that run; `json["chosen"]` says whether it is the
+    surrogate's minimum or the search's best run); `table` is calibration.csv by column (name as
     strings, round, one array per key, rms_gmm_pct with NaN for a failed run); `calibrated_toml`
     the path of the calibrated scenario; `json` the whole of calibration.json."""
 
