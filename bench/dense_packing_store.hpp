@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "hmadem/engine/particle_order.hpp"
 #include "hmadem/engine/simulation.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 
@@ -87,58 +89,19 @@ inline Scene stackedPacking(const Scene& base, int copies, double moldRadius) {
   return s;
 }
 
-// The packing with its particles renumbered: "morton" sorts them along a Z-order curve of their
-// centres (cells of the smallest diameter), "shuffled" at random (seed 1), to measure what the
-// memory order of the particle arrays is worth. Free spheres only (the bench has no clumps).
+// The packing with its particles renumbered, to measure what the memory order of the particle
+// arrays is worth: "morton" along a Z-order curve of their present centres (engine/
+// particle_order.hpp; buildScene already numbers the generated specimen so, before it settles),
+// "shuffled" at random (seed 1). Free spheres only (the bench has no clumps).
 inline Scene reorderedPacking(const Scene& base, const std::string& order) {
-  const Particles& b = base.particles;
-  std::vector<std::size_t> perm(b.size());
-  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+  Scene s = base;
+  std::vector<std::size_t> perm = zOrder(s.particles);
   if (order == "shuffled") {
+    std::iota(perm.begin(), perm.end(), std::size_t{0});
     std::mt19937_64 rng(1);
     std::shuffle(perm.begin(), perm.end(), rng);
-  } else if (order == "morton") {
-    Vec3 low = b.position[0];
-    double rMin = b.radius[0];
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      low = low.cwiseMin(b.position[i]);
-      rMin = std::min(rMin, b.radius[i]);
-    }
-    auto spread = [](std::uint64_t v) {  // 21 bits → every third of 63
-      v &= 0x1fffff;
-      v = (v | v << 32) & 0x1f00000000ffffull;
-      v = (v | v << 16) & 0x1f0000ff0000ffull;
-      v = (v | v << 8) & 0x100f00f00f00f00full;
-      v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-      v = (v | v << 2) & 0x1249249249249249ull;
-      return v;
-    };
-    std::vector<std::uint64_t> key(b.size());
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const Vec3 c = (b.position[i] - low) / (2.0 * rMin);
-      key[i] = spread(static_cast<std::uint64_t>(c.x())) |
-               spread(static_cast<std::uint64_t>(c.y())) << 1 |
-               spread(static_cast<std::uint64_t>(c.z())) << 2;
-    }
-    std::stable_sort(perm.begin(), perm.end(),
-                     [&](std::size_t a, std::size_t c) { return key[a] < key[c]; });
   }
-  Scene s = base;
-  Particles& p = s.particles;
-  for (std::size_t k = 0; k < perm.size(); ++k) {
-    const std::size_t i = perm[k];
-    p.position[k] = b.position[i];
-    p.velocity[k] = b.velocity[i];
-    p.angularVelocity[k] = b.angularVelocity[i];
-    p.force[k] = b.force[i];
-    p.torque[k] = b.torque[i];
-    p.externalForce[k] = b.externalForce[i];
-    p.radius[k] = b.radius[i];
-    p.mass[k] = b.mass[i];
-    p.inertia[k] = b.inertia[i];
-    p.body[k] = b.body[i];
-    p.flags[k] = b.flags[i];
-  }
+  renumberParticles(s, perm);
   return s;
 }
 

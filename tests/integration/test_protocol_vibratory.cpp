@@ -29,17 +29,23 @@ TEST(VibratoryProtocol, ARowEveryRecordCyclesUntilTheTime) {
   ASSERT_EQ(curve.rows(), 4u);
   const double period = 1.0 / 60.0, dt = run.summary["time_step_s"].get<double>();
   const auto& time = curve.column("time_s");
+  double meanPressure = 0.0;
   for (std::size_t r = 0; r < curve.rows(); ++r) {
     EXPECT_EQ(curve.column("cycle")[r], 2.0 * static_cast<double>(r));
     if (r == 0) continue;
     EXPECT_NEAR(time[r] - time[r - 1], 2.0 * period, dt + 1e-12);
     // F_static over the area is 100 kPa; the vibration adds as much on average as it takes.
-    EXPECT_NEAR(curve.column("pressure_kPa")[r], 100.0, 15.0);
+    // One window of two cycles also carries the head's change of momentum over it (m Δv / 2T:
+    // up to 20 kPa while 80 spheres compact under it), so a row is checked to 25 kPa and the
+    // mean of the rows, where those terms cancel out to the last window's, to 5 kPa below.
+    EXPECT_NEAR(curve.column("pressure_kPa")[r], 100.0, 25.0);
+    meanPressure += curve.column("pressure_kPa")[r] / static_cast<double>(curve.rows() - 1);
     EXPECT_GE(curve.column("max_pressure_kPa")[r], curve.column("pressure_kPa")[r]);
     EXPECT_GE(curve.column("head_amplitude_mm")[r], 0.0);
     EXPECT_GE(curve.column("lift_off_fraction")[r], 0.0);
     EXPECT_LE(curve.column("lift_off_fraction")[r], 1.0);
   }
+  EXPECT_NEAR(meanPressure, 100.0, 5.0);
   // Seated at the static pressure within the preload tolerance before the vibration starts.
   EXPECT_TRUE(run.summary["vibratory"]["preloaded"].get<bool>());
   EXPECT_EQ(run.summary["stop_reason"], "time");

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "hmadem/core/units.hpp"
+#include "hmadem/engine/particle_order.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/key_order.hpp"
 #include "hmadem/mix/film_thickness.hpp"
@@ -292,6 +293,10 @@ Scene buildScene(const SceneDefinition& definition) {
     scene.particles.addSphere(placed.centres[p], radii[p], pd.density_kg_m3);
   }
   applyShapes(scene, definition.shape, shapes, definition.seed);
+  // Numbered along a Z-order curve, so that neighbours in space are neighbours in memory (the
+  // generator's order is by sieve band, at random places): before the first step, so this
+  // numbering is the particles' identity for the run (engine/particle_order.hpp).
+  renumberParticles(scene, zOrder(scene.particles));
   // The mold wall reaches above the generated column so nothing leaves it while settling.
   const double wallHeight = std::max(mold.height_mm * units::mm, placed.top_m * 1.05);
   if (mold.shape == MoldShape::Cylinder) {
