@@ -35,6 +35,18 @@ TEST(ScenarioOverrides, ReplaceAndCreateKeysOfEveryType) {
   EXPECT_NO_THROW(r.finish());
 }
 
+TEST(ScenarioOverrides, ARelativePathIsAStringWithoutQuotes) {
+  ScenarioReader r = ScenarioReader::fromString(
+      kScenario, "s.toml", {"mix.file=../mixes/a.toml", "run.folder=./out", "run.other=.hidden"});
+  EXPECT_EQ(r.text("mix.file"), "../mixes/a.toml");
+  EXPECT_EQ(r.text("run.folder"), "./out");
+  EXPECT_EQ(r.text("run.other"), ".hidden");
+  // A dot before a digit is a number TOML refuses: an error, not the string ".5".
+  const InputError e =
+      inputError([] { ScenarioReader::fromString(kScenario, "s.toml", {"mold.diameter_mm=.5"}); });
+  EXPECT_NE(std::string(e.what()).find("cannot read value '.5'"), std::string::npos) << e.what();
+}
+
 TEST(ScenarioOverrides, NestedKeyCreatesItsTables) {
   ScenarioReader r =
       ScenarioReader::fromString(kScenario, "s.toml", {"stage.settle.kinetic_energy_J=1e-6"});

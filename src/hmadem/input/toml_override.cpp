@@ -26,10 +26,13 @@ bool isBareKeyPart(const std::string& part) {
 }
 
 // A value that starts like a number, string, array or inline table must parse as one; anything
-// else (a bare word such as `cylinder` or a path) is taken as a string.
+// else (a bare word such as `cylinder`, or a path: `mix.file=../mixes/a.toml`) is taken as a
+// string. A dot starts a number only before a digit (`.5`, which TOML refuses, and so says so).
 bool looksLikeTomlValue(const std::string& value) {
   const char c = value.front();
-  return std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.' ||
+  const bool dotNumber =
+      c == '.' && value.size() > 1 && std::isdigit(static_cast<unsigned char>(value[1]));
+  return std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' || dotNumber ||
          c == '"' || c == '\'' || c == '[' || c == '{';
 }
 
