@@ -109,4 +109,18 @@ if(HMADEM_PYTHON_DIR)
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.module PROPERTIES ENVIRONMENT
     "PYTHONPATH=${HMADEM_PYTHON_DIR};HMADEM_BINARY=$<TARGET_FILE:hmadem>;HMADEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+  if(HMADEM_SANITIZE)
+    # A sanitized extension module needs the ASan runtime in the uninstrumented interpreter, and
+    # the interpreter's own allocations are not ours to report; the hmadem processes it starts
+    # go through tests/support/unpreloaded.sh, which takes both back.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set_property(TEST python.module APPEND PROPERTY ENVIRONMENT
+      "LD_PRELOAD=${asan_runtime}"
+      "HMADEM_BINARY=${CMAKE_CURRENT_SOURCE_DIR}/support/unpreloaded.sh"
+      "HMADEM_BIN=${CMAKE_CURRENT_SOURCE_DIR}/support/unpreloaded.sh"
+      "HMADEM_SANITIZED_BINARY=$<TARGET_FILE:hmadem>")
+    set_property(TEST python.module PROPERTY ENVIRONMENT_MODIFICATION
+      "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endif()
