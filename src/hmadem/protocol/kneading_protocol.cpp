@@ -182,17 +182,9 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
     const std::array<double, 3> h = heights(scene);
     const double voids = airVoidsPct(m->volume, frame.area_m2, h[0], frame.ratios);
     const double load = m->samples > 0 ? m->loadSum / static_cast<double>(m->samples) : 0.0;
-    return io::CurveRow{
-        scene.time,
-        static_cast<double>(scene.step),
-        cycle,
-        units::toMm(h[0]),
-        voids,
-        100.0 - voids,
-        units::toKPa(load / kneading.plateArea_m2()),
-        sim.kineticEnergy(),
-        {units::toMm(h[1]), units::toMm(h[2]), load,
-         static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time))}};
+    return curveRow(scene, cycle, h[0], voids, load / kneading.plateArea_m2(), sim.kineticEnergy(),
+                    {units::toMm(h[1]), units::toMm(h[2]), load,
+                     static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time))});
   };
   stage.recorded = [=, &output](Simulation&, const io::CurveRow& r) {
     output.log().print(

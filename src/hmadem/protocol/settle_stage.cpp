@@ -114,15 +114,7 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
     const double height = packingTop(scene.particles, frame.bottom_m);
     const double voids = airVoidsPct(clock->volume, frame.area_m2, height, frame.ratios);
     const double pressure = -scene.walls[frame.bottomWall].force.z() / frame.area_m2;
-    return io::CurveRow{scene.time,
-                        static_cast<double>(scene.step),
-                        0.0,
-                        units::toMm(height),
-                        voids,
-                        100.0 - voids,
-                        units::toKPa(pressure),
-                        sim.kineticEnergy(),
-                        {}};
+    return curveRow(scene, 0.0, height, voids, pressure, sim.kineticEnergy());
   };
   stage.recorded = [=, &result](Simulation& sim, const io::CurveRow& row) -> std::string {
     result.kineticEnergyRatio = row.kinetic_energy_J / clock->eRef;

@@ -203,20 +203,13 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     const double theta = gyrate ? control::tiltAngle(gyration, elapsed) : 0.0;
     const double shearRate = 2.0 * kPi * gyration.frequency_Hz() * std::tan(theta) + strainRate;
     const double ke = sim.kineticEnergy();
-    return io::CurveRow{
-        scene.time,
-        static_cast<double>(scene.step),
-        cycle,
-        units::toMm(h),
-        voids,
-        100.0 - voids,
-        units::toKPa(pressure),
-        ke,
+    return curveRow(
+        scene, cycle, h, voids, pressure, ke,
         {particleVoidsPct(scene, frame, h, gyration.kinematics),
          inertialNumber(shearRate, frame.meanDiameter_m * sizeScaledDiameterRatio(scene.particles),
                         frame.density_kg_m3, pressure, scene.inertialMassScale),
          m->work > 0.0 ? ke / m->work : 0.0, moldTilt(scene) / units::deg,
-         units::toKPa(servo.porePressure_Pa(scene))}};
+         units::toKPa(servo.porePressure_Pa(scene))});
   };
   stage.recorded = [=, &sgc, &output, &tally](Simulation& sim, const io::CurveRow& row) {
     const double cycle = row.cycle, particleVoids = row.extra[0];

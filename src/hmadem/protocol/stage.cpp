@@ -109,6 +109,19 @@ std::vector<io::RunOutput*> outputsOf(std::vector<Stage>& stages, io::RunOutput&
 
 }  // namespace
 
+io::CurveRow curveRow(const Scene& scene, double cycle, double height_m, double airVoids_pct,
+                      double pressure_Pa, double kineticEnergy_J, std::vector<double> extra) {
+  return io::CurveRow{scene.time,
+                      static_cast<double>(scene.step),
+                      cycle,
+                      units::toMm(height_m),
+                      airVoids_pct,
+                      100.0 - airVoids_pct,
+                      units::toKPa(pressure_Pa),
+                      kineticEnergy_J,
+                      std::move(extra)};
+}
+
 StagesOutcome runStages(Simulation& sim, std::vector<Stage>& stages, io::RunOutput& runOutput) {
   return runStages(sim, stages, runOutput, CheckpointSettings{});
 }

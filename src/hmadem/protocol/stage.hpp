@@ -74,6 +74,12 @@ struct StagesOutcome {
 
 struct CheckpointSettings;
 
+// A row of curve.csv as a stage's `row` returns it: the columns every protocol records for a
+// specimen `height_m` high with `airVoids_pct` (eq. 4-1) under a mean vertical `pressure_Pa`
+// (%G_mm = 100 − air voids; lab units as the file has them), then the stage's own columns.
+io::CurveRow curveRow(const Scene& scene, double cycle, double height_m, double airVoids_pct,
+                      double pressure_Pa, double kineticEnergy_J, std::vector<double> extra = {});
+
 // Runs the stages in order, taking checkpoints as `checkpoints` says, or first resuming from
 // its checkpoint. At the end, unstable or not, a snapshot labelled with the last stage's last
 // row, specimen.csv and the end of the progress line go to `runOutput`.

@@ -135,18 +135,12 @@ Stage vibrate(const VibratoryDefinition& vibratory, const SpecimenFrame& frame,
     const double voids = airVoidsPct(m->volume, frame.area_m2, h, frame.ratios);
     const double n = static_cast<double>(std::max<std::uint64_t>(1, m->samples));
     const double ke = sim.kineticEnergy();
-    return io::CurveRow{
-        scene.time,
-        static_cast<double>(scene.step),
-        cycle,
-        units::toMm(h),
-        voids,
-        100.0 - voids,
-        m->samples > 0 ? units::toKPa(m->reactionSum / n / frame.area_m2)
-                       : units::toKPa(servo.pressure_Pa(scene)),
-        ke,
+    const double pressure =
+        m->samples > 0 ? m->reactionSum / n / frame.area_m2 : servo.pressure_Pa(scene);
+    return curveRow(
+        scene, cycle, h, voids, pressure, ke,
         {units::toKPa(m->reactionMax / frame.area_m2), 0.5 * units::toMm(m->zMax - m->zMin),
-         static_cast<double>(m->free) / n, m->work > 0.0 ? ke / m->work : 0.0}};
+         static_cast<double>(m->free) / n, m->work > 0.0 ? ke / m->work : 0.0});
   };
   stage.recorded = [=, &output](Simulation& sim, const io::CurveRow& row) {
     output.log().print(
