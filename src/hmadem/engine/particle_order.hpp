@@ -1,9 +1,9 @@
 #pragma once
 // Particles numbered along a space-filling curve, so that particles close in space lie close in
 // memory: the pair kernel's gathers of x[j], v[j], ω[j] and the force gather then hit the cache
-// (LIGGGHTS and LAMMPS sort atoms for the same reason; bench/RESULTS.md measured a Z-order
-// numbering at −21 % CPU per step against the generator's order at 20,000 spheres, and a random
-// one at +23 %).
+// (LIGGGHTS and LAMMPS sort atoms for the same reason; bench/RESULTS.md, "Z-order numbering of the
+// generated specimen": −18 % a step at 20,000 spheres against the generator's order, −9 % at
+// 5,000).
 //
 // The generator adds the spheres band by band (largest sieve first), at random places over the
 // whole column, so without a renumbering a particle's neighbours are spread over all the arrays.
