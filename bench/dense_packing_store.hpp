@@ -95,11 +95,13 @@ inline Scene stackedPacking(const Scene& base, int copies, double moldRadius) {
 // "shuffled" at random (seed 1). Free spheres only (the bench has no clumps).
 inline Scene reorderedPacking(const Scene& base, const std::string& order) {
   Scene s = base;
-  std::vector<std::size_t> perm = zOrder(s.particles);
+  std::vector<std::size_t> perm(s.particles.size());
   if (order == "shuffled") {
     std::iota(perm.begin(), perm.end(), std::size_t{0});
     std::mt19937_64 rng(1);
     std::shuffle(perm.begin(), perm.end(), rng);
+  } else {
+    perm = zOrder(s.particles);
   }
   renumberParticles(s, perm);
   return s;

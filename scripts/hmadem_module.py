@@ -1,8 +1,9 @@
 """The hmadem Python module for the scripts in this folder (issue 19: one reader of the output
 contract, the formulas from the C++ that owns them). `load()` imports it from PYTHONPATH when it
-is there, else from the newest build of this checkout that imports (build/<preset>/python, made by building the
-hmadem_python_core target, which needs Debian's pybind11-dev). The module is built for Debian's
-/usr/bin/python3 (with its numpy): run the scripts with it (their first line names it)."""
+is there, else from the newest build of this checkout that imports (build/<preset>/python, made
+by building the hmadem_python_core target, which needs Debian's pybind11-dev). The module is built
+for Debian's /usr/bin/python3 (with its numpy): run the scripts with it (their first line names
+it)."""
 import glob
 import os
 import sys

@@ -107,20 +107,21 @@ if(HMADEM_PYTHON_DIR)
   add_test(NAME python.module
            COMMAND ${HMADEM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.module PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${HMADEM_PYTHON_DIR};HMADEM_BINARY=$<TARGET_FILE:hmadem>;HMADEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+  set(python_env "PYTHONPATH=${HMADEM_PYTHON_DIR}" "HMADEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "OMP_NUM_THREADS=1")
   if(HMADEM_SANITIZE)
     # A sanitized extension module needs the ASan runtime in the uninstrumented interpreter, and
     # the interpreter's own allocations are not ours to report; the hmadem processes it starts
     # go through tests/support/unpreloaded.sh, which takes both back.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set_property(TEST python.module APPEND PROPERTY ENVIRONMENT
-      "LD_PRELOAD=${asan_runtime}"
-      "HMADEM_BINARY=${CMAKE_CURRENT_SOURCE_DIR}/support/unpreloaded.sh"
-      "HMADEM_BIN=${CMAKE_CURRENT_SOURCE_DIR}/support/unpreloaded.sh"
-      "HMADEM_SANITIZED_BINARY=$<TARGET_FILE:hmadem>")
+    set(wrapper ${CMAKE_CURRENT_SOURCE_DIR}/support/unpreloaded.sh)
+    list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "HMADEM_BINARY=${wrapper}"
+                "HMADEM_BIN=${wrapper}" "HMADEM_SANITIZED_BINARY=$<TARGET_FILE:hmadem>")
     set_property(TEST python.module PROPERTY ENVIRONMENT_MODIFICATION
       "ASAN_OPTIONS=string_append::detect_leaks=0")
+  else()
+    list(APPEND python_env "HMADEM_BINARY=$<TARGET_FILE:hmadem>")
   endif()
+  set_property(TEST python.module PROPERTY ENVIRONMENT ${python_env})
 endif()
