@@ -124,14 +124,20 @@ void timeSteps(benchmark::State& state, Simulation& sim) {
   state.counters["one_thread_steps"] = static_cast<double>(sim.threadGovernor().reducedSteps());
 }
 
-void DenseCylinderStep(benchmark::State& state) {
+// The heap memory one simulation of the packing holds once it has stepped (its copy made here,
+// with the buffers its neighbour builds grew), per particle.
+void timeStepsCountingBytes(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  const double before = bench::residentBytes();
+  densePacking();  // the packing prepared once, outside the count
+  const double before = bench::heapBytesInUse();
   Simulation sim = densePacking();
-  const double bytes = bench::residentBytes() - before;
   timeSteps(state, sim);
-  // The resident memory one simulation of this packing holds (its copy made here), per particle.
+  const double bytes = bench::heapBytesInUse() - before;
   state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
+}
+
+void DenseCylinderStep(benchmark::State& state) {
+  timeStepsCountingBytes(state);
 }
 
 // The inertial mass scale that keeps the packing's fixed dt stable under the scene's laws (as
@@ -199,12 +205,7 @@ BENCHMARK(DenseCylinderCoatedSlip)
 // The scale runs (HMADEM_BENCH_STACK = 4, 16, 64 copies of the 5,000-sphere packing): fewer
 // steps, so that 320,000 particles take minutes.
 void DenseCylinderScale(benchmark::State& state) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-  const double before = bench::residentBytes();
-  Simulation sim = densePacking();
-  const double bytes = bench::residentBytes() - before;
-  timeSteps(state, sim);
-  state.counters["bytes_per_particle"] = bytes / static_cast<double>(sim.scene().particles.size());
+  timeStepsCountingBytes(state);
 }
 
 BENCHMARK(DenseCylinderScale)

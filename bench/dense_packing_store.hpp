@@ -2,9 +2,11 @@
 // Helpers of bench_dense_cylinder: a file store of the prepared dense packing (the settle of
 // 20,000 spheres takes minutes; HMADEM_BENCH_CACHE=<dir> keeps it between runs), and the
 // stacked packing of the scale runs (copies of one settled packing stacked in a taller mold, so
-// that 80,000 and 320,000 particles need no hours-long settle), and the resident memory.
+// that 80,000 and 320,000 particles need no hours-long settle), and the heap memory a simulation
+// holds.
 
 #include <fmt/core.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -107,18 +109,12 @@ inline Scene reorderedPacking(const Scene& base, const std::string& order) {
   return s;
 }
 
-// Resident set size of this process (bytes), from /proc/self/status (0 where not available).
-inline double residentBytes() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0.0;
-      status >> kb;
-      return kb * 1024.0;
-    }
-  }
-  return 0.0;
+// Heap bytes this process holds in use (glibc's mallinfo2: small blocks and mmap-ed ones). Unlike
+// the resident set, it falls when memory is freed, so a difference taken around one object is
+// what that object holds, whatever freed pages the allocator reuses.
+inline double heapBytesInUse() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd);
 }
 
 }  // namespace hmadem::bench

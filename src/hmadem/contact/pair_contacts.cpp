@@ -2,21 +2,43 @@
 
 namespace hmadem {
 
+namespace {
+constexpr std::uint32_t kNewPair = 0xffffffffu;
+}
+
 void PairContacts::adopt(std::vector<ParticlePair>&& pairs, std::size_t particleCount) {
-  // Both lists are sorted by (i, j): one merge carries every surviving contact's history.
-  std::vector<ContactHistory>& history = spareHistory_;
-  history.assign(pairs.size(), ContactHistory{});
-  touching_.assign(pairs.size(), 0);
+  // Both lists are sorted by (i, j): one merge finds, for each new pair, the old position of its
+  // history (kNewPair: a pair that was not in the list).
+  source_.assign(pairs.size(), kNewPair);
   std::size_t old = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     while (old < pairs_.size() && pairs_[old] < pairs[k]) ++old;
-    if (old < pairs_.size() && pairs_[old] == pairs[k]) {
-      history[k] = history_[old];
-      touching_[k] = history[k].active != 0 ? 1 : 0;
+    if (old < pairs_.size() && pairs_[old] == pairs[k])
+      source_[k] = static_cast<std::uint32_t>(old);
+  }
+  // The histories move within their own array, so a rebuild holds one history a pair, not two.
+  // `source_` increases with k, so a history that moves to a lower place (source ≥ k) never
+  // overwrites one that has still to move if those moves go in increasing k, and one that moves
+  // up (source < k) never does if they go in decreasing k; new pairs are written last.
+  const std::size_t count = pairs.size();
+  if (count > history_.capacity()) history_.reserve(count + count / 32);  // not twice, as resize
+  if (count > history_.size()) history_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (source_[k] != kNewPair && source_[k] > k) history_[k] = history_[source_[k]];
+  }
+  for (std::size_t k = count; k-- > 0;) {
+    if (source_[k] != kNewPair && source_[k] < k) history_[k] = history_[source_[k]];
+  }
+  history_.resize(count);
+  touching_.assign(count, 0);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (source_[k] == kNewPair) {
+      history_[k] = ContactHistory{};
+    } else {
+      touching_[k] = history_[k].active != 0 ? 1 : 0;
     }
   }
   pairs_.swap(pairs);
-  history_.swap(history);
   results_.assign(pairs_.size(), PairContactResult{});
 
   start_.assign(particleCount + 1, 0);

@@ -23,7 +23,8 @@ struct PairContactResult {
 
 class PairContacts {
  public:
-  // Takes a freshly built sorted pair list, carrying over the history of pairs it already had.
+  // Takes a freshly built sorted pair list, carrying over the history of pairs it already had
+  // (moved within the one history array: a rebuild never holds two histories of a pair).
   // `pairs` is left holding the previous list, whose buffer the next build reuses (no
   // allocation in a rebuild once the buffers have grown).
   void adopt(std::vector<ParticlePair>&& pairs, std::size_t particleCount);
@@ -64,7 +65,7 @@ class PairContacts {
   std::vector<std::uint8_t> touching_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> entries_;
-  std::vector<ContactHistory> spareHistory_;  // the previous history's buffer, reused
+  std::vector<std::uint32_t> source_;  // at a rebuild: each new pair's old position
   std::vector<std::uint32_t> fill_;
 };
 
