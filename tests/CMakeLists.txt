@@ -31,6 +31,21 @@ function(hmadem_test_folders src out)
   set(${out} ${folders} PARENT_SCOPE)
 endfunction()
 
+# The sanitizer pass of CI (`scripts/test --sanitize-ci`, run by .ci/run): the test programs and
+# command-line tests listed in tests/sanitize-ci.txt carry the label sanitize-ci, and the target
+# sanitize_ci builds only what they need (the whole suite under the sanitizers does not fit CI).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sanitize-ci.txt sanitize_ci_lines)
+set(sanitize_ci_names)
+foreach(line IN LISTS sanitize_ci_lines)
+  string(REGEX REPLACE "#.*" "" line "${line}")
+  string(STRIP "${line}" line)
+  if(line)
+    list(APPEND sanitize_ci_names ${line})
+  endif()
+endforeach()
+set(sanitize_ci_found)
+set(sanitize_ci_targets hmadem)
+
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/physics/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.cpp)
 foreach(src IN LISTS test_srcs)
@@ -52,8 +67,14 @@ foreach(src IN LISTS test_srcs)
   target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE HMADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 HMADEM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  set(labels)
+  if(target IN_LIST sanitize_ci_names)
+    set(labels LABELS sanitize-ci)
+    list(APPEND sanitize_ci_found ${target})
+    list(APPEND sanitize_ci_targets ${target})
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${kind}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" ${labels})
 endforeach()
 
 # Command-line tests: tests/cli/*.sh and *.py get the hmadem binary as first argument and run in
@@ -70,6 +91,10 @@ foreach(script IN LISTS cli_tests)
   else()
     add_test(NAME cli.${name} COMMAND bash ${fresh_dir} ${workdir} bash ${script}
                                       $<TARGET_FILE:hmadem> ${PROJECT_SOURCE_DIR})
+  endif()
+  if(cli.${name} IN_LIST sanitize_ci_names)
+    set_tests_properties(cli.${name} PROPERTIES LABELS sanitize-ci)
+    list(APPEND sanitize_ci_found cli.${name})
   endif()
 endforeach()
 
@@ -99,8 +124,18 @@ add_test(NAME layering.catches_wrong_include
 set_tests_properties(layering.catches_wrong_include PROPERTIES PASS_REGULAR_EXPRESSION
   "include layering: 2 error.*\"\\.\\./engine/scene\\.hpp\" is not of the form.*core/particles\\.hpp: includes hmadem/engine/scene\\.hpp, but core/ may include only core")
 
-# Fuzz harnesses of the readers, replayed over their seed and regression corpus (tests/fuzz).
+# Fuzz harnesses of the readers, replayed over their seed and regression corpus (tests/fuzz);
+# every replay is in the sanitizer pass of CI.
 add_subdirectory(fuzz)
+
+foreach(name IN LISTS sanitize_ci_names)
+  if(NOT name IN_LIST sanitize_ci_found)
+    message(FATAL_ERROR "tests/sanitize-ci.txt: '${name}' is neither a test program "
+                        "(<kind>_test_<module>_*) nor a command-line test (cli.<script name>)")
+  endif()
+endforeach()
+add_custom_target(sanitize_ci)
+add_dependencies(sanitize_ci ${sanitize_ci_targets} ${fuzz_targets})
 
 # The Python module (python/, issue 19): pytest under the interpreter it was built for.
 if(HMADEM_PYTHON_DIR)
