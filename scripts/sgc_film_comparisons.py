@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""The comparisons of docs/validation/sgc.md (angle, with and without gyration, temperature,
+kinematics, gyration speed, stone core, cut-off, packing) rerun with the mastic film, on the
+calibrated TFHRC 20RAP set at the 4.75 mm cut-off (issue 13 item 3), and tabulated against the
+laboratory curve.
+
+    scripts/sgc_film_comparisons.py OUT [--jobs 2] [--cases base,angle-0,...]
+
+Each case is `hmadem run examples/lab/sgc-tfhrc-20rap.toml` with the calibrated set and one
+change (--set), one thread, into OUT/<case> (a finished case is not run again). Prints the
+markdown table of the page: %G_mm at N = 0, 1, 6, 10, 20, 30, 50, the gain from N = 1 to 50, the
+least-squares slope of %G_mm against log10 N over 1 ≤ N ≤ 50, the air voids lost over N = 25–50
+divided by those lost over 0–25 (the issue's levelling-off measure), the largest inertial number,
+the mass scale S and the largest sphere overlap."""
+import argparse
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor
+
+import hmadem_module
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENARIO = os.path.join(ROOT, "examples/lab/sgc-tfhrc-20rap.toml")
+LAB = os.path.join(ROOT, "docs/validation/data/lab/tfhrc-pitc-20rap-sgc.csv")
+# The set calibrated on the 20RAP curve (docs/validation/sgc.md, "A slip compaction that flows
+# into the air voids"): η1 × 10, the shell fraction set on N = 0, β and m by `hmadem calibrate`.
+CALIBRATED = {"mix.cutoff_mm": 4.75, "contact.burgers.eta1_MPa_s": 10308.56,
+              "contact.film.shell_fraction": 0.706, "contact.film.slip_compaction": 2.125,
+              "contact.film.slip_compaction_air_exponent": 1.9425}
+BASE_MASS_SCALE = 23485.867034804607  # the base run's automatic S, for the motion-only angles
+# Table 4.2 of the founding document, η1 × 10 as in the calibrated set.
+TEMPERATURES = {110: (53.227, 10852.84, 24.711, 5.496), 130: (30.006, 10313.28, 20.505, 4.233)}
+
+
+def burgers(t):
+    e1, eta1, e2, eta2 = TEMPERATURES[t]
+    return {"contact.burgers.E1_MPa": e1, "contact.burgers.eta1_MPa_s": eta1,
+            "contact.burgers.E2_MPa": e2, "contact.burgers.eta2_MPa_s": eta2}
+
+
+CASES = {
+    "base": {},
+    **{f"angle-{a:g}": {"sgc.angle_deg": a} for a in (0.0, 0.25, 1.0, 2.0, 3.0)},
+    **{f"angleS-{a:g}": {"sgc.angle_deg": a, "engine.inertial_mass_scale": BASE_MASS_SCALE}
+       for a in (0.25, 1.0, 2.0, 3.0)},
+    **{f"temp-{t}": burgers(t) for t in TEMPERATURES},
+    "kin-seed": {"sgc.kinematics": "seed"},
+    "speed-60": {"sgc.speed_rpm": 60.0},
+    **{f"seed-{s}": {"scenario.seed": s} for s in (2, 3)},
+    **{f"core-{e:g}": {"contact.core.youngs_modulus_GPa": e} for e in (0.3, 3.0)},
+    **{f"cutoff-{c:g}": {"mix.cutoff_mm": c} for c in (9.5, 2.36)},
+}
+
+
+def run_case(out, name):
+    hmadem = hmadem_module.load()
+    folder = os.path.join(out, name)
+    if os.path.exists(os.path.join(folder, "summary.json")):
+        return name
+    hmadem.run(SCENARIO, folder, set={**CALIBRATED, **CASES[name]}, threads=1, force=True)
+    return name
+
+
+def slope_per_decade(gmm):
+    points = [(math.log10(n), g) for n, g in gmm.items() if 1 <= n <= 50]
+    mx = sum(x for x, _ in points) / len(points)
+    my = sum(y for _, y in points) / len(points)
+    return (sum((x - mx) * (y - my) for x, y in points) /
+            sum((x - mx) ** 2 for x, _ in points))
+
+
+def gmm_by_gyration(curve):
+    by = {}
+    for cycle, gmm in zip(curve["cycle"], curve["gmm_pct"]):
+        by[int(cycle)] = float(gmm)  # the last row of a gyration
+    return by
+
+
+def row(label, by, extra):
+    levels = (by[50] - by[25]) / (by[25] - by[0])
+    cells = [f"{by[n]:.2f}" for n in (0, 1, 6, 10, 20, 30, 50)]
+    cells += [f"{by[50] - by[1]:.2f}", f"{slope_per_decade(by):.2f}", f"{levels:.2f}"] + extra
+    return f"| {label} | " + " | ".join(cells) + " |"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("out")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--cases", default=",".join(CASES))
+    args = parser.parse_args()
+    names = args.cases.split(",")
+    unknown = [n for n in names if n not in CASES]
+    if unknown:
+        parser.error(f"unknown case(s) {unknown}; known: {', '.join(CASES)}")
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        list(pool.map(run_case, [args.out] * len(names), names))
+    hmadem = hmadem_module.load()
+    print("| run | N = 0 | 1 | 6 | 10 | 20 | 30 | 50 | gain 1→50 | per decade | lost 25–50 / 0–25 "
+          "| max I | S | max overlap (% of R_a + R_b) |")
+    print("|" + "---|" * 14)
+    for name in names:
+        result = hmadem.open_run(os.path.join(args.out, name))
+        summary = result.summary
+        print(row(name, gmm_by_gyration(result.curve),
+                  [f"{summary['quasi_static']['max_inertial_number']:.4f}",
+                   f"{summary['inertial_mass_scale']:.3g}",
+                   f"{summary['overlap']['max_pct_of_radii_sum']:.2f}"]))
+    lab = hmadem.read_csv(LAB)
+    replicates = {}
+    for n, g in zip(lab["gyrations"], lab["gmm_pct"]):
+        replicates.setdefault(int(n), []).append(float(g))
+    print(row("laboratory (mean of 3)", {n: sum(v) / len(v) for n, v in replicates.items()},
+              ["", "", ""]))
+
+
+if __name__ == "__main__":
+    main()
