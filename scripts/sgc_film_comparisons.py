@@ -48,6 +48,7 @@ CASES = {
     "speed-60": {"sgc.speed_rpm": 60.0},
     **{f"seed-{s}": {"scenario.seed": s} for s in (2, 3)},
     **{f"core-{e:g}": {"contact.core.youngs_modulus_GPa": e} for e in (0.3, 3.0, 10.0)},
+    "core-3-seed-2": {"contact.core.youngs_modulus_GPa": 3.0, "scenario.seed": 2},
     **{f"cutoff-{c:g}": {"mix.cutoff_mm": c} for c in (9.5, 2.36)},
     # The 1 GPa core at the time step of the 3 GPa one (0.2 × 1.2308e-4 / 2.1188e-4): whether the
     # core's stiffness or its time step moves the curve.
