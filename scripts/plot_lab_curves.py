@@ -17,15 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import hmadem_module  # noqa: E402
-
-
-def lab_mean(hmadem, path):
-    lab = hmadem.read_csv(path)
-    by_n = {}
-    for n, g in zip(lab["gyrations"], lab["gmm_pct"]):
-        by_n.setdefault(int(n), []).append(float(g))
-    ns = sorted(by_n)
-    return ns, [sum(by_n[n]) / len(by_n[n]) for n in ns]
+from compaction_curves import lab_mean  # noqa: E402
 
 
 def main(argv):

@@ -13,11 +13,11 @@ least-squares slope of %G_mm against log10 N over 1 ≤ N ≤ 50, the air voids 
 divided by those lost over 0–25 (the issue's levelling-off measure), the largest inertial number,
 the mass scale S and the largest sphere overlap."""
 import argparse
-import math
 import os
 from concurrent.futures import ProcessPoolExecutor
 
 import hmadem_module
+from compaction_curves import lab_mean, slope_per_decade
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, "examples/lab/sgc-tfhrc-20rap.toml")
@@ -65,14 +65,6 @@ def run_case(out, name):
     return name
 
 
-def slope_per_decade(gmm):
-    points = [(math.log10(n), g) for n, g in gmm.items() if 1 <= n <= 50]
-    mx = sum(x for x, _ in points) / len(points)
-    my = sum(y for _, y in points) / len(points)
-    return (sum((x - mx) * (y - my) for x, y in points) /
-            sum((x - mx) ** 2 for x, _ in points))
-
-
 def gmm_by_gyration(curve):
     by = {}
     for cycle, gmm in zip(curve["cycle"], curve["gmm_pct"]):
@@ -83,7 +75,9 @@ def gmm_by_gyration(curve):
 def row(label, by, extra):
     levels = (by[50] - by[25]) / (by[25] - by[0])
     cells = [f"{by[n]:.2f}" for n in (0, 1, 6, 10, 20, 30, 50)]
-    cells += [f"{by[50] - by[1]:.2f}", f"{slope_per_decade(by):.2f}", f"{levels:.2f}"] + extra
+    decade = sorted(n for n in by if 1 <= n <= 50)
+    slope = slope_per_decade(decade, [by[n] for n in decade])
+    cells += [f"{by[50] - by[1]:.2f}", f"{slope:.2f}", f"{levels:.2f}"] + extra
     return f"| {label} | " + " | ".join(cells) + " |"
 
 
@@ -110,12 +104,8 @@ def main():
                   [f"{summary['quasi_static']['max_inertial_number']:.4f}",
                    f"{summary['inertial_mass_scale']:.3g}",
                    f"{summary['overlap']['max_pct_of_radii_sum']:.2f}"]))
-    lab = hmadem.read_csv(LAB)
-    replicates = {}
-    for n, g in zip(lab["gyrations"], lab["gmm_pct"]):
-        replicates.setdefault(int(n), []).append(float(g))
-    print(row("laboratory (mean of 3)", {n: sum(v) / len(v) for n, v in replicates.items()},
-              ["", "", ""]))
+    ns, gmm = lab_mean(hmadem, LAB)
+    print(row("laboratory (mean of 3)", dict(zip(ns, gmm)), ["", "", ""]))
 
 
 if __name__ == "__main__":

@@ -19,7 +19,6 @@ share its packing (seed) or its mass scale (scale_from, same_as), each writing i
 """
 import argparse
 import csv
-import math
 import os
 import shutil
 import subprocess
@@ -27,6 +26,7 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import hmadem_module
+from compaction_curves import slope_per_decade
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -235,13 +235,7 @@ def levelling_off(curve):
     last = n[-1]
     half = min(range(len(n)), key=lambda k: abs(n[k] - last / 2))
     first_half, second_half = gmm[half] - gmm[0], gmm[-1] - gmm[half]
-    xs = [math.log10(x) for x in n if x >= 1]
-    ys = [g for x, g in zip(n, gmm) if x >= 1]
-    slope = None
-    if len(xs) >= 2:
-        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-        sxx = sum((x - mx) ** 2 for x in xs)
-        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else None
+    slope = slope_per_decade([x for x in n if x >= 1], [g for x, g in zip(n, gmm) if x >= 1])
     return {"gmm_rise_first_half": first_half, "gmm_rise_second_half": second_half,
             "halves_ratio": first_half / second_half if second_half > 0 else None,
             "gmm_slope_per_decade": slope}
