@@ -10,7 +10,8 @@ Each case is `hmadem run examples/lab/sgc-tfhrc-20rap.toml` with the calibrated 
 change (--set), one thread, into OUT/<case> (a finished case is not run again). Prints the
 markdown table of the page: %G_mm at N = 0, 1, 6, 10, 20, 30, 50, the gain from N = 1 to 50, the
 least-squares slope of %G_mm against log10 N over 1 ≤ N ≤ 50, the air voids lost over N = 25–50
-divided by those lost over 0–25 (the issue's levelling-off measure), the largest inertial number,
+divided by those lost over 0–25 (the issue's levelling-off measure), the mean platen pressure the
+servo held over 1 ≤ N ≤ 50 (the target is 600 kPa), the largest inertial number,
 the mass scale S and the largest sphere overlap."""
 import argparse
 import os
@@ -53,6 +54,9 @@ CASES = {
     # The 1 GPa core at the time step of the 3 GPa one (0.2 × 1.2308e-4 / 2.1188e-4): whether the
     # core's stiffness or its time step moves the curve.
     "dt-of-core-3": {"engine.time_step_safety": 0.1162},
+    # The 1 GPa core under the mean pressure the servo held on the 3 GPa core (728 kPa over
+    # gyrations 1-50): whether the core moves the curve by itself or through the platen's pressure.
+    "pressure-728": {"sgc.pressure_kPa": 728.0},
 }
 
 
@@ -70,6 +74,12 @@ def gmm_by_gyration(curve):
     for cycle, gmm in zip(curve["cycle"], curve["gmm_pct"]):
         by[int(cycle)] = float(gmm)  # the last row of a gyration
     return by
+
+
+def mean_pressure(curve):
+    """Mean of the gyrations' mean platen pressures over 1 <= N <= 50 (kPa): what the servo held."""
+    held = [float(p) for c, p in zip(curve["cycle"], curve["pressure_kPa"]) if 1 <= c <= 50]
+    return sum(held) / len(held)
 
 
 def row(label, by, extra):
@@ -95,17 +105,18 @@ def main():
         list(pool.map(run_case, [args.out] * len(names), names))
     hmadem = hmadem_module.load()
     print("| run | N = 0 | 1 | 6 | 10 | 20 | 30 | 50 | gain 1→50 | per decade | lost 25–50 / 0–25 "
-          "| max I | S | max overlap (% of R_a + R_b) |")
-    print("|" + "---|" * 14)
+          "| mean p (kPa) | max I | S | max overlap (% of R_a + R_b) |")
+    print("|" + "---|" * 15)
     for name in names:
         result = hmadem.open_run(os.path.join(args.out, name))
         summary = result.summary
         print(row(name, gmm_by_gyration(result.curve),
-                  [f"{summary['quasi_static']['max_inertial_number']:.4f}",
+                  [f"{mean_pressure(result.curve):.0f}",
+                   f"{summary['quasi_static']['max_inertial_number']:.4f}",
                    f"{summary['inertial_mass_scale']:.3g}",
                    f"{summary['overlap']['max_pct_of_radii_sum']:.2f}"]))
     ns, gmm = lab_mean(hmadem, LAB)
-    print(row("laboratory (mean of 3)", dict(zip(ns, gmm)), ["", "", ""]))
+    print(row("laboratory (mean of 3)", dict(zip(ns, gmm)), ["600", "", "", ""]))
 
 
 if __name__ == "__main__":

@@ -131,6 +131,30 @@ TEST(ServoPlate, StrainRateCapClosesExponentiallyWithoutContacts) {
   EXPECT_NEAR(sim.scene().walls[1].pose.position.z(), expected, 1e-12);  // rounding only
 }
 
+// The strain-rate cap slows the closing only. Held at 200 kPa, the pack is unloaded to 100 kPa
+// under a cap of 1e-3 1/s: opening at the cap (16 µm/s at h = 16 mm) the platen would need about
+// 6 s, 3.9e5 steps, to rise the 0.1 mm the columns lengthen by; it opens at the servo's own rate
+// instead and holds the new target within ±2 % after 20,000 steps, as on the first loading.
+TEST(ServoPlate, StrainRateCapSlowsTheClosingOnly) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.pressure_kPa = 200.0;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 100.0;
+  sim.addWallDriver(control::ServoPlate(1, p));
+  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
+  Scene scene = sim.scene();
+  Simulation unloaded(std::move(scene));
+  p.pressure_kPa = 100.0;
+  p.maxStrainRate_1_s = 1e-3;
+  const control::ServoPlate servo(1, p);
+  unloaded.addWallDriver(servo);
+  const Window w = holdPressure(unloaded, servo, 20000, 1000);
+  EXPECT_NEAR(w.mean, 1e5, 0.02 * 1e5);  // ±2 %
+  EXPECT_GT(w.min, 0.98 * 1e5);
+  EXPECT_LT(w.max, 1.02 * 1e5);
+}
+
 // The columns' mastic fills the box at h_full = 6R − 0.3·s, s the elastic shortening under the
 // target alone: the platen stops above the height the contacts would give, where the columns
 // (16 in parallel, four springs of k in series each) and the pore pressure carry the target:

@@ -49,14 +49,15 @@ void ServoPlate::operator()(Scene& scene) const {
 void ServoPlate::drive(Scene& scene, double contactStiffness_N_per_m) const {
   Wall& wall = scene.walls[wall_];
   const double k = contactStiffness_N_per_m + parameters_.pores.stiffness_N_per_m(wall);
-  double vMax = parameters_.maxSpeed_mm_s * units::mm;
+  const double opening = parameters_.maxSpeed_mm_s * units::mm;
+  double closing = opening;
   if (parameters_.maxStrainRate_1_s > 0.0) {
     const double height = std::max(wall.pose.position.z() - parameters_.base_m, 0.0);
-    vMax = std::min(vMax, parameters_.maxStrainRate_1_s * height);
+    closing = std::min(closing, parameters_.maxStrainRate_1_s * height);
   }
   const double error = parameters_.targetForce_N() - load_N(scene);  // > 0: push harder
-  double speed = vMax;                                               // downward speed
-  if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -vMax, vMax);
+  double speed = closing;                                            // downward speed
+  if (k > 0.0) speed = std::clamp(parameters_.gain * error / (k * scene.dt), -opening, closing);
   wall.velocity = Vec3(0.0, 0.0, -speed);
 }
 

@@ -2,7 +2,9 @@
 // ServoPlate: holds a target vertical pressure on a platen by moving it (the constant-pressure
 // engine of appendix C of the founding document). Each step the platen moves by the force error
 // divided by the stiffness of the contacts it touches, times a gain, capped at a speed:
-//   Δz = gain · (F_target − F) / Σ k_contact,   |Δz| ≤ v_max · Δt.
+//   Δz = gain · (F_target − F) / Σ k_contact,   |Δz| ≤ v_max · Δt
+// (closing also ≤ the strain-rate cap below). Unclamped, the rule keeps the mean of the force
+// error over 1/Σk at zero while the platen stays in place, so the mean pressure holds the target.
 // Appendix C uses gain 1 and the contact k_n; here k is the law's instantaneous stiffness
 // (maxStiffness, the Maxwell spring for Burgers), which never overestimates the response, and the
 // gain below 1 keeps the plate from chasing the particles' dynamic rebound. Without contacts the
@@ -28,10 +30,14 @@ struct ServoPlateParameters {
   // 0.2 and below hold the pressure within ±2 % every step.
   double gain = 0.1;
   double maxSpeed_mm_s = 50.0;  // speed cap of the platen (appendix C: max_vel)
-  // A second cap, as a strain rate of the specimen (1/s; 0: none): |v| ≤ rate × (z − base), the
-  // platen's height above the base. With scaled inertia a platen closing at max_vel compresses
-  // the loose packing dynamically; capping the strain rate keeps the inertial number of the
-  // compression below the target as the gyration's is (see sgc_run.cpp).
+  // A second cap on the closing speed only, as a strain rate of the specimen (1/s; 0: none):
+  // v_down ≤ rate × (z − base), the platen's height above the base. With scaled inertia a platen
+  // closing at max_vel compresses the loose packing dynamically; capping the strain rate keeps
+  // the inertial number of the compression below the target as the gyration's is (see
+  // sgc_run.cpp). The platen opens at up to max_vel: held back when the specimen pushes it up (a
+  // gyrated skeleton of stiff stone contacts dilates in bursts), it would press on with more than
+  // the target. With a 3 GPa stone core the capped opening raised the SGC's mean pressure from
+  // 600 to 990 kPa (docs/validation/sgc.md, "Stone core stiffness").
   double maxStrainRate_1_s = 0.0;
   double base_m = 0.0;  // height of the specimen's base (the bottom platen)
   // The mastic's pore pressure on the platen (the servo gives it its area and base; off while
