@@ -57,6 +57,10 @@ CASES = {
     # The 1 GPa core under the mean pressure the servo held on the 3 GPa core (728 kPa over
     # gyrations 1-50): whether the core moves the curve by itself or through the platen's pressure.
     "pressure-728": {"sgc.pressure_kPa": 728.0},
+    # The stone core's study again with the ram (sgc.platen = "ram"): a platen under the target
+    # force instead of the servo.
+    **{f"ram-{e:g}": {"sgc.platen": "ram", "contact.core.youngs_modulus_GPa": e}
+       for e in (0.3, 1.0, 3.0, 10.0)},
 }
 
 

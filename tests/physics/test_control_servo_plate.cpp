@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "../support/scene_builders.hpp"
+#include "hmadem/control/ram_plate.hpp"
 #include "hmadem/control/servo_plate.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/motion/time_step.hpp"
@@ -153,6 +154,55 @@ TEST(ServoPlate, StrainRateCapSlowsTheClosingOnly) {
   EXPECT_NEAR(w.mean, 1e5, 0.02 * 1e5);  // ±2 %
   EXPECT_GT(w.min, 0.98 * 1e5);
   EXPECT_LT(w.max, 1.02 * 1e5);
+}
+
+// RamPlate without contacts: a mass M under the target force F. The symplectic Euler step gives
+// v_n = n·Δt·F/M and a fall of Δt²·(F/M)·n(n+1)/2 after n steps, exactly.
+TEST(RamPlate, FallsUnderTheTargetForceWithoutContacts) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.pressure_kPa = 100.0;
+  p.area_m2 = kSide * kSide;
+  const control::RamPlate ram(control::ServoPlate(1, p), 2.0);
+  sim.addWallDriver(ram);
+  const double z0 = sim.scene().walls[1].pose.position.z();
+  const double dt = sim.scene().dt;
+  const int n = 10;
+  for (int s = 0; s < n; ++s) sim.step();
+  const double a = p.targetForce_N() / 2.0;
+  EXPECT_NEAR(z0 - sim.scene().walls[1].pose.position.z(), dt * dt * a * n * (n + 1) / 2.0,
+              1e-15);  // rounding only
+  EXPECT_NEAR(-sim.scene().walls[1].velocity.z(), n * dt * a, 1e-12);
+}
+
+// Seated by the servo at 100 kPa, the pack is handed to a ram of 0.05 kg. It rings on the columns
+// (16k/4 = 4e5 N/m) at about 450 Hz, 270 steps of 8.3 µs a period, lightly damped by the contacts.
+// Over 10,000 steps (37 periods) its load's mean is the target within ±0.5 % (momentum balance:
+// only M·Δv over the window separates them), and the platen's mean height is where the columns
+// carry the target, within 2 % of the shortening as for the servo.
+TEST(RamPlate, HoldsTheMeanPressureOnAnElasticPack) {
+  Simulation sim = columnPack();
+  control::ServoPlateParameters p;
+  p.pressure_kPa = 100.0;
+  p.area_m2 = kSide * kSide;
+  p.maxSpeed_mm_s = 100.0;
+  sim.addWallDriver(control::ServoPlate(1, p));
+  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
+  Scene scene = sim.scene();
+  Simulation pressed(std::move(scene));
+  const control::ServoPlate servo(1, p);
+  pressed.addWallDriver(control::RamPlate(servo, 0.05));
+  double height = 0.0;
+  Window w;
+  const int steps = 10000;
+  for (int s = 0; s < steps; ++s) {
+    pressed.step();
+    w.mean += servo.pressure_Pa(pressed.scene()) / steps;
+    height += pressed.scene().walls[1].pose.position.z() / steps;
+  }
+  EXPECT_NEAR(w.mean, 1e5, 0.005 * 1e5);  // ±0.5 %
+  const double shortening = 4.0 * p.targetForce_N() / (16.0 * kStiffness);
+  EXPECT_NEAR(height, 6.0 * kRadius - shortening, 0.02 * shortening);
 }
 
 // The columns' mastic fills the box at h_full = 6R − 0.3·s, s the elastic shortening under the

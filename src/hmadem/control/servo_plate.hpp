@@ -66,6 +66,7 @@ class ServoPlate {
   // Σ k of the particles touching the platen now (N/m).
   double contactStiffness(const Scene& scene) const;
   const ServoPlateParameters& parameters() const { return parameters_; }
+  std::size_t wall() const { return wall_; }
 
  private:
   std::size_t wall_;

@@ -15,13 +15,17 @@ namespace hmadem::protocol {
 struct SgcDefinition {
   control::GyratoryMotionParameters gyration;  // angle_deg, speed_rpm, kinematics
   control::ServoPlateParameters servo;         // pressure_kPa, gain, max speed
-  int gyrations = 160;                         // stop after this many (default N_max)
-  double stopHeight_mm = 0.0;                  // 0: no height stop
-  int nIni = 8, nDes = 100, nMax = 160;        // report points (Superpave design levels)
-  double platenGap_mm = 1.0;                   // top platen placed this far above the packing
-  double preloadMaxTime_s = 30.0;              // servo-only stage before gyration, at most
-  double preloadTolerance = 0.02;              // ends when the pressure is within ±2 %
-  std::vector<int> snapshotGyrations;          // default: N_ini, N_des, N_max (≤ gyrations)
+  // sgc.platen = "ram": in the gyrations the platen is a mass under the target force
+  // (control::RamPlate) instead of the servo; the preload seats it with the servo either way.
+  bool ram = false;
+  double ramMass_kg = 5.0;               // the ram's moving mass before the mass scale
+  int gyrations = 160;                   // stop after this many (default N_max)
+  double stopHeight_mm = 0.0;            // 0: no height stop
+  int nIni = 8, nDes = 100, nMax = 160;  // report points (Superpave design levels)
+  double platenGap_mm = 1.0;             // top platen placed this far above the packing
+  double preloadMaxTime_s = 30.0;        // servo-only stage before gyration, at most
+  double preloadTolerance = 0.02;        // ends when the pressure is within ±2 %
+  std::vector<int> snapshotGyrations;    // default: N_ini, N_des, N_max (≤ gyrations)
   // Density scaling: explicit [engine] inertial_mass_scale, or automatic so that the design
   // inertial number (targetInertialNumber) is met; the run warns above warnInertialNumber.
   double targetInertialNumber = 5e-3;  // docs/validation/sgc.md: convergence study

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "hmadem/analysis/sphere_volumes.hpp"
+#include "hmadem/control/ram_plate.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/motion/density_scaling.hpp"
@@ -68,11 +69,22 @@ std::string quasiStaticAdvice(const SgcDefinition& sgc) {
       sgc.targetInertialNumber);
 }
 
+// Which drives the top platen: the servo, or (sgc.platen = "ram", from the gyrations on) the ram.
+using RamSwitch = std::shared_ptr<bool>;
+
 // The top platen placed and loaded by the servo, the mold first lengthened below the bottom
-// platen for the real kinematics' tilt.
+// platen for the real kinematics' tilt. Its driver is the ram's once `ram` is set.
 Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
-                    SgcTally& tally) {
+                    SgcTally& tally, const RamSwitch& ram) {
   const control::ServoPlate servo(kTopPlaten, sgc.servo);
+  const control::RamPlate ramPlate(servo, sgc.ramMass_kg);
+  auto driver = [=](Scene& scene) {
+    if (*ram) {
+      ramPlate(scene);
+    } else {
+      servo(scene);
+    }
+  };
   PreloadSettings preload;
   preload.target_Pa = sgc.servo.pressure_kPa * units::kPa;
   preload.window_s = 0.02 * sgc.gyration.period_s();
@@ -86,7 +98,7 @@ Stage preloadPlaten(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutp
       "sgc.preload_max_time_s",
       fmt::format("the servo did not reach {:g} kPa within ±{:g} % in {:g} s of preload",
                   sgc.servo.pressure_kPa, 100.0 * sgc.preloadTolerance, sgc.preloadMaxTime_s)};
-  Stage stage = seatPlaten(servo, preload, seat, servo, output, tally.preload);
+  Stage stage = seatPlaten(servo, preload, seat, driver, output, tally.preload);
   const bool tilts =
       sgc.gyration.angle_deg > 0.0 && sgc.gyration.kinematics == GyrationKinematics::Real;
   stage.begin = [=, begin = std::move(stage.begin)](Simulation& sim) {
@@ -120,7 +132,8 @@ struct GyrationMeasures {
 // (slips of the order of their size) used up the film before N = 0 (docs/validation/sgc.md, "A
 // slip compaction that flows into the air voids").
 void addGyration(Simulation& sim, const SgcDefinition& sgc, const control::ServoPlate& servo,
-                 const GyrationMeasures& m) {
+                 const GyrationMeasures& m, const RamSwitch& ram) {
+  *ram = sgc.ram;
   const control::GyratoryMotionParameters& gyration = sgc.gyration;
   if (gyration.angle_deg > 0.0) {
     if (gyration.kinematics == GyrationKinematics::Real) {
@@ -135,7 +148,7 @@ void addGyration(Simulation& sim, const SgcDefinition& sgc, const control::Servo
 }
 
 Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
-             SgcTally& tally) {
+             SgcTally& tally, const RamSwitch& ram) {
   const control::GyratoryMotionParameters& gyration = sgc.gyration;
   const bool gyrate = gyration.angle_deg > 0.0;
   const double period = gyration.period_s();
@@ -151,7 +164,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     const bool real = gyration.kinematics == GyrationKinematics::Real;
     m->start = scene.walls[real ? kMold : kTopPlaten].pose;
     m->pivot = Vec3(0.0, 0.0, 0.5 * platenHeight(scene));  // the specimen's centre
-    addGyration(sim, sgc, servo, *m);
+    addGyration(sim, sgc, servo, *m, ram);
     m->volume = solidVolume_m3(scene);
     m->pressureSum = servo.pressure_Pa(scene);
     m->previousHeight = platenHeight(scene);
@@ -167,7 +180,7 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
     archive.value(*m);
     archive.value(tally);
   };
-  stage.resume = [=, &sgc](Simulation& sim) { addGyration(sim, sgc, servo, *m); };
+  stage.resume = [=, &sgc](Simulation& sim) { addGyration(sim, sgc, servo, *m, ram); };
   stage.afterStep = [=, &tally](const Scene& scene) {
     m->work += wallPower(scene) * scene.dt;
     m->pressureSum += servo.pressure_Pa(scene);
@@ -252,8 +265,9 @@ Stage gyrate(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& out
 std::vector<Stage> sgcStages(const SgcDefinition& sgc, const SgcFrame& frame, io::RunOutput& output,
                              SgcTally& tally) {
   std::vector<Stage> stages;
-  stages.push_back(preloadPlaten(sgc, frame, output, tally));
-  stages.push_back(gyrate(sgc, frame, output, tally));
+  const auto ram = std::make_shared<bool>(false);
+  stages.push_back(preloadPlaten(sgc, frame, output, tally, ram));
+  stages.push_back(gyrate(sgc, frame, output, tally, ram));
   return stages;
 }
 

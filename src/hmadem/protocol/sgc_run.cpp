@@ -30,6 +30,19 @@ nlohmann::json atGyration(const std::vector<io::CurveRow>& rows, int n) {
   return nullptr;
 }
 
+// Mean of the gyrations' mean platen pressures (kPa; rows with N >= 1, 0 without any): what the
+// servo or the ram held against the target.
+double meanGyrationPressure_kPa(const std::vector<io::CurveRow>& rows) {
+  double sum = 0.0;
+  int n = 0;
+  for (const io::CurveRow& row : rows) {
+    if (row.cycle < 1.0) continue;
+    sum += row.pressure_kPa;
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
 const char* kinematicsName(const SgcDefinition& sgc) {
   return sgc.gyration.kinematics == control::GyrationKinematics::Real ? "real" : "seed";
 }
@@ -93,7 +106,10 @@ int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
                    {"n_des", sgc.nDes},
                    {"n_max", sgc.nMax},
                    {"preloaded", tally.preload.reached},
-                   {"preload_time_s", tally.preload.time_s}};
+                   {"preload_time_s", tally.preload.time_s},
+                   {"platen", sgc.ram ? "ram" : "servo"},
+                   {"mean_pressure_kPa", meanGyrationPressure_kPa(outcome.rows)}};
+    if (sgc.ram) json["sgc"]["ram_mass_kg"] = sgc.ramMass_kg;
     json["mastic_pores"] = masticPoresJson(definition.mix.pores, tally.maxPorePressure_Pa);
     json["quasi_static"] = {{"inertial_mass_scale", json["inertial_mass_scale"]},
                             {"mass_scale_source", sgc.explicitMassScale ? "explicit" : "automatic"},
