@@ -61,6 +61,9 @@ CASES = {
     # force instead of the servo.
     **{f"ram-{e:g}": {"sgc.platen": "ram", "contact.core.youngs_modulus_GPa": e}
        for e in (0.3, 1.0, 3.0, 10.0)},
+    **{f"ram-mass-{m:g}": {"sgc.platen": "ram", "sgc.ram_mass_kg": m} for m in (1.0, 25.0)},
+    **{f"ram-mass-1-core-{e:g}": {"sgc.platen": "ram", "sgc.ram_mass_kg": 1.0,
+                                  "contact.core.youngs_modulus_GPa": e} for e in (3.0, 10.0)},
 }
 
 

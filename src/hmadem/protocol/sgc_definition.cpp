@@ -29,7 +29,7 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   s.maxSpeed_mm_s =
       reader.number("sgc.servo_max_speed_mm_s", Range::open(0.0, 1e4), s.maxSpeed_mm_s);
   s.area_m2 = scene.mold.crossSection_m2();
-  d.ram = reader.choice("sgc.platen", {"servo", "ram"}, "servo") == "ram";
+  d.ram = reader.choice("sgc.platen", {"ram", "servo"}, "ram") == "ram";
   if (reader.has("sgc.ram_mass_kg") && !d.ram) {
     throw InputError(reader.context("sgc.ram_mass_kg", "only with sgc.platen = \"ram\""),
                      "a ram mass for a platen the servo drives");

@@ -15,12 +15,12 @@ namespace hmadem::protocol {
 struct SgcDefinition {
   control::GyratoryMotionParameters gyration;  // angle_deg, speed_rpm, kinematics
   control::ServoPlateParameters servo;         // pressure_kPa, gain, max speed
-  // sgc.platen = "ram": in the gyrations the platen is a mass under the target force
-  // (control::RamPlate) instead of the servo; the preload seats it with the servo either way.
-  bool ram = false;
-  double ramMass_kg = 5.0;               // the ram's moving mass before the mass scale
-  int gyrations = 160;                   // stop after this many (default N_max)
-  double stopHeight_mm = 0.0;            // 0: no height stop
+  // sgc.platen: in the gyrations the platen is a mass under the target force (control::RamPlate,
+  // "ram", the default) or the servo ("servo"); the preload seats it with the servo either way.
+  bool ram = true;
+  double ramMass_kg = 1.0;     // the ram's moving mass before the mass scale (sgc.md: 1, 5, 25 kg)
+  int gyrations = 160;         // stop after this many (default N_max)
+  double stopHeight_mm = 0.0;  // 0: no height stop
   int nIni = 8, nDes = 100, nMax = 160;  // report points (Superpave design levels)
   double platenGap_mm = 1.0;             // top platen placed this far above the packing
   double preloadMaxTime_s = 30.0;        // servo-only stage before gyration, at most
