@@ -90,6 +90,12 @@ for row in rows[1:]:
     check(float(row["inertial_number"]) > 0.0, "inertial number reported")
 
 check(summary.get("protocol") == "sgc", "protocol is sgc")
+# The ram (the default platen) holds the target's mean: momentum balance, ±2 % (the first gyration's
+# transient included).
+held = summary.get("sgc", {})
+check(held.get("platen") == "ram", f"the ram drives the platen by default ({held.get('platen')})")
+check(abs(held.get("mean_pressure_kPa", 0.0) - 600.0) < 12.0,
+      f"the gyrations' mean pressure is 600 kPa within 2 % ({held.get('mean_pressure_kPa')})")
 check(summary.get("final", {}).get("cycle") == 5, "final at gyration 5")
 check(300 < summary.get("particles", 0) <= 2500, f"a small specimen ({summary.get('particles')} particles)")
 for key, n in [("n_ini", 2), ("n_des", 4), ("n_max", 5)]:
@@ -111,6 +117,18 @@ with open("out/snapshots/index.csv") as f:
     index = list(csv.DictReader(f))
 check(len(index) >= 3, f"snapshots at the chosen gyrations ({len(index)})")
 
+# The first version's platen, the servo, in the gyrations too (sgc.platen = "servo"): it runs and
+# holds the target's mean on this soft specimen within 2 %.
+name = write("servo.toml", SCENARIO.replace('[sgc]', '[sgc]\nplaten = "servo"'))
+r = run("run", name, "-o", "out-servo", "--threads", "2")
+check(r.returncode == 0, f"the servo's run exits 0 ({r.returncode}: {r.stderr.strip()[-300:]})")
+if r.returncode == 0:
+    with open("out-servo/summary.json") as f:
+        servo = json.load(f).get("sgc", {})
+    check(servo.get("platen") == "servo" and "ram_mass_kg" not in servo, "the summary names the servo")
+    check(abs(servo.get("mean_pressure_kPa", 0.0) - 600.0) < 12.0,
+          f"the servo's mean pressure is 600 kPa within 2 % ({servo.get('mean_pressure_kPa')})")
+
 # Bad protocol values: exit 2, the key named, nothing written.
 cases = [
     (SCENARIO.replace("angle_deg = 1.25", "angle_deg = -0.5"), ["sgc.angle_deg"]),
@@ -123,6 +141,10 @@ cases = [
     (SCENARIO.replace("mass_scale = 25.0", "mass_scale = 0.5"), ["settle.mass_scale", "[1, "]),
     (SCENARIO.replace('[sgc]', '[sgc]\nservo_max_strain_rate_1_s = -1.0'),
      ["sgc.servo_max_strain_rate_1_s"]),
+    (SCENARIO.replace('[sgc]', '[sgc]\nplaten = "piston"'), ["sgc.platen", "ram"]),
+    (SCENARIO.replace('[sgc]', '[sgc]\nplaten = "servo"\nram_mass_kg = 2.0'),
+     ["sgc.ram_mass_kg", 'platen = "ram"']),
+    (SCENARIO.replace('[sgc]', '[sgc]\nram_mass_kg = 0.0'), ["sgc.ram_mass_kg"]),
 ]
 for k, (text, words) in enumerate(cases):
     name = write(f"bad{k}.toml", text)
