@@ -63,19 +63,38 @@ Simulation columnPack() {
   return Simulation(std::move(scene));
 }
 
-TEST(ServoPlate, HoldsThePressureOnAnElasticPack) {
-  Simulation sim = columnPack();
+// The servo of these tests: the pack's cross-section, 100 mm/s cap.
+control::ServoPlateParameters packServo(double pressure_kPa) {
   control::ServoPlateParameters p;
-  p.pressure_kPa = 100.0;
+  p.pressure_kPa = pressure_kPa;
   p.area_m2 = kSide * kSide;
   p.maxSpeed_mm_s = 100.0;
+  return p;
+}
+
+// The pack seated by a servo with `p` over 20,000 steps, handed on as a new simulation without
+// that servo's driver (it stays with the first simulation).
+Simulation seatedPack(const control::ServoPlateParameters& p) {
+  Simulation sim = columnPack();
+  sim.addWallDriver(control::ServoPlate(1, p));
+  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
+  Scene scene = sim.scene();
+  return Simulation(std::move(scene));
+}
+
+// The mean and every step of the window within ±2 % of the target (Pa).
+void expectWithinTwoPercent(const Window& w, double target) {
+  EXPECT_NEAR(w.mean, target, 0.02 * target);
+  EXPECT_GT(w.min, 0.98 * target);
+  EXPECT_LT(w.max, 1.02 * target);
+}
+
+TEST(ServoPlate, HoldsThePressureOnAnElasticPack) {
+  Simulation sim = columnPack();
+  const control::ServoPlateParameters p = packServo(100.0);
   const control::ServoPlate servo(1, p);
   sim.addWallDriver(servo);
-  const Window w = holdPressure(sim, servo, 20000, 1000);
-  const double target = p.pressure_kPa * 1e3;
-  EXPECT_NEAR(w.mean, target, 0.02 * target);  // ±2 %
-  EXPECT_GT(w.min, 0.98 * target);             // every step within ±2 %
-  EXPECT_LT(w.max, 1.02 * target);
+  expectWithinTwoPercent(holdPressure(sim, servo, 20000, 1000), 1e5);
   // The platen stands where 16 columns of two particle contacts and two wall contacts in series
   // carry the force: 4 springs of k in series per column, so a shortening of 4 F / (16 k).
   const double shortening = 4.0 * p.targetForce_N() / (16.0 * kStiffness);
@@ -84,23 +103,11 @@ TEST(ServoPlate, HoldsThePressureOnAnElasticPack) {
 }
 
 TEST(ServoPlate, FollowsAStepInTheTarget) {
-  Simulation sim = columnPack();
-  control::ServoPlateParameters p;
-  p.pressure_kPa = 100.0;
-  p.area_m2 = kSide * kSide;
-  p.maxSpeed_mm_s = 100.0;
-  sim.addWallDriver(control::ServoPlate(1, p));
-  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
-  // A second servo with twice the target takes over (the first is removed with its scene copy).
-  Scene scene = sim.scene();
-  Simulation doubled(std::move(scene));
-  p.pressure_kPa = 200.0;
-  const control::ServoPlate servo(1, p);
+  // A second servo with twice the target takes over from the seating one.
+  Simulation doubled = seatedPack(packServo(100.0));
+  const control::ServoPlate servo(1, packServo(200.0));
   doubled.addWallDriver(servo);
-  const Window w = holdPressure(doubled, servo, 20000, 1000);
-  EXPECT_NEAR(w.mean, 2e5, 0.02 * 2e5);  // ±2 %
-  EXPECT_GT(w.min, 0.98 * 2e5);
-  EXPECT_LT(w.max, 1.02 * 2e5);
+  expectWithinTwoPercent(holdPressure(doubled, servo, 20000, 1000), 2e5);
 }
 
 TEST(ServoPlate, AdvancesAtTheSpeedCapWithoutContacts) {
@@ -137,23 +144,12 @@ TEST(ServoPlate, StrainRateCapClosesExponentiallyWithoutContacts) {
 // 6 s, 3.9e5 steps, to rise the 0.1 mm the columns lengthen by; it opens at the servo's own rate
 // instead and holds the new target within ±2 % after 20,000 steps, as on the first loading.
 TEST(ServoPlate, StrainRateCapSlowsTheClosingOnly) {
-  Simulation sim = columnPack();
-  control::ServoPlateParameters p;
-  p.pressure_kPa = 200.0;
-  p.area_m2 = kSide * kSide;
-  p.maxSpeed_mm_s = 100.0;
-  sim.addWallDriver(control::ServoPlate(1, p));
-  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
-  Scene scene = sim.scene();
-  Simulation unloaded(std::move(scene));
-  p.pressure_kPa = 100.0;
+  Simulation unloaded = seatedPack(packServo(200.0));
+  control::ServoPlateParameters p = packServo(100.0);
   p.maxStrainRate_1_s = 1e-3;
   const control::ServoPlate servo(1, p);
   unloaded.addWallDriver(servo);
-  const Window w = holdPressure(unloaded, servo, 20000, 1000);
-  EXPECT_NEAR(w.mean, 1e5, 0.02 * 1e5);  // ±2 %
-  EXPECT_GT(w.min, 0.98 * 1e5);
-  EXPECT_LT(w.max, 1.02 * 1e5);
+  expectWithinTwoPercent(holdPressure(unloaded, servo, 20000, 1000), 1e5);
 }
 
 // RamPlate without contacts: a mass M under the target force F. The symplectic Euler step gives
@@ -181,15 +177,8 @@ TEST(RamPlate, FallsUnderTheTargetForceWithoutContacts) {
 // only M·Δv over the window separates them), and the platen's mean height is where the columns
 // carry the target, within 2 % of the shortening as for the servo.
 TEST(RamPlate, HoldsTheMeanPressureOnAnElasticPack) {
-  Simulation sim = columnPack();
-  control::ServoPlateParameters p;
-  p.pressure_kPa = 100.0;
-  p.area_m2 = kSide * kSide;
-  p.maxSpeed_mm_s = 100.0;
-  sim.addWallDriver(control::ServoPlate(1, p));
-  holdPressure(sim, control::ServoPlate(1, p), 20000, 10);
-  Scene scene = sim.scene();
-  Simulation pressed(std::move(scene));
+  const control::ServoPlateParameters p = packServo(100.0);
+  Simulation pressed = seatedPack(p);
   const control::ServoPlate servo(1, p);
   pressed.addWallDriver(control::RamPlate(servo, 0.05));
   double height = 0.0;
