@@ -11,7 +11,8 @@ change (--set), one thread, into OUT/<case> (a finished case is not run again). 
 markdown table of the page: %G_mm at N = 0, 1, 6, 10, 20, 30, 50, the gain from N = 1 to 50, the
 least-squares slope of %G_mm against log10 N over 1 ≤ N ≤ 50, the air voids lost over N = 25–50
 divided by those lost over 0–25 (the issue's levelling-off measure), the mean platen pressure the
-servo held over 1 ≤ N ≤ 50 (the target is 600 kPa), the largest inertial number,
+platen held over the gyrations (summary.json sgc.mean_pressure_kPa; the target is 600 kPa), the
+largest inertial number,
 the mass scale S and the largest sphere overlap."""
 import argparse
 import os
@@ -83,12 +84,6 @@ def gmm_by_gyration(curve):
     return by
 
 
-def mean_pressure(curve):
-    """Mean of the gyrations' mean platen pressures over 1 <= N <= 50 (kPa): what the servo held."""
-    held = [float(p) for c, p in zip(curve["cycle"], curve["pressure_kPa"]) if 1 <= c <= 50]
-    return sum(held) / len(held)
-
-
 def row(label, by, extra):
     levels = (by[50] - by[25]) / (by[25] - by[0])
     cells = [f"{by[n]:.2f}" for n in (0, 1, 6, 10, 20, 30, 50)]
@@ -118,7 +113,7 @@ def main():
         result = hmadem.open_run(os.path.join(args.out, name))
         summary = result.summary
         print(row(name, gmm_by_gyration(result.curve),
-                  [f"{mean_pressure(result.curve):.0f}",
+                  [f"{summary['sgc']['mean_pressure_kPa']:.0f}",
                    f"{summary['quasi_static']['max_inertial_number']:.4f}",
                    f"{summary['inertial_mass_scale']:.3g}",
                    f"{summary['overlap']['max_pct_of_radii_sum']:.2f}"]))
