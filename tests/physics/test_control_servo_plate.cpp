@@ -156,9 +156,7 @@ TEST(ServoPlate, StrainRateCapSlowsTheClosingOnly) {
 // v_n = n·Δt·F/M and a fall of Δt²·(F/M)·n(n+1)/2 after n steps, exactly.
 TEST(RamPlate, FallsUnderTheTargetForceWithoutContacts) {
   Simulation sim = columnPack();
-  control::ServoPlateParameters p;
-  p.pressure_kPa = 100.0;
-  p.area_m2 = kSide * kSide;
+  const control::ServoPlateParameters p = packServo(100.0);  // its 100 mm/s guard is not reached
   const control::RamPlate ram(control::ServoPlate(1, p), 2.0);
   sim.addWallDriver(ram);
   const double z0 = sim.scene().walls[1].pose.position.z();
