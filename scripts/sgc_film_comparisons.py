@@ -65,6 +65,13 @@ CASES = {
     **{f"ram-mass-{m:g}": {"sgc.platen": "ram", "sgc.ram_mass_kg": m} for m in (1.0, 25.0)},
     **{f"ram-mass-1-core-{e:g}": {"sgc.platen": "ram", "sgc.ram_mass_kg": 1.0,
                                   "contact.core.youngs_modulus_GPa": e} for e in (3.0, 10.0)},
+    # What a run can save with the ram (issue 16): a softer core, a larger inertial number, both.
+    **{f"core-{e:g}-ram": {"contact.core.youngs_modulus_GPa": e} for e in (0.1, 0.3)},
+    **{f"core-{e:g}-ram-seed-2": {"contact.core.youngs_modulus_GPa": e, "scenario.seed": 2}
+       for e in (0.1, 0.3, 10.0)},
+    **{f"inertial-{i:g}": {"sgc.target_inertial_number": i} for i in (1e-2, 2e-2)},
+    "core-0.3-inertial-0.01": {"contact.core.youngs_modulus_GPa": 0.3,
+                               "sgc.target_inertial_number": 1e-2},
 }
 
 

@@ -45,7 +45,7 @@ check(math.isclose(film.get("thickness_um", 0.0), binder_film_um, rel_tol=1e-9),
       f"film thickness {film.get('thickness_um')} µm is the mix's binder film {binder_film_um:.6g}")
 check("binder film" in film.get("thickness_source", ""), f"thickness source ({film})")
 check(film.get("residual_um") == 0.0, f"no residual film under a binder film ({film})")
-check(film.get("core_youngs_modulus_GPa") == 1.0, f"default stone core 1 GPa ({film})")
+check(film.get("core_youngs_modulus_GPa") == 0.3, f"default stone core 0.3 GPa ({film})")
 log = open("out/log.txt").read() if os.path.isfile("out/log.txt") else ""
 check("contact: mastic film" in log, "log.txt names the film")
 overlap = summary.get("overlap", {})

@@ -80,7 +80,7 @@ struct MasticFilmParameters {
 struct StoneCoreParameters {
   // Continuum form (with the mastic law's scaleWithRadii): K_c = E_c·(R_a + R_b). Default from
   // the stiffness convergence study of docs/validation/sgc.md ("Stone core stiffness").
-  double youngsModulus_GPa = 1.0;
+  double youngsModulus_GPa = 0.3;
   // Direct contact form (with scaleWithRadii false, as verify-contact uses): K_c in N/m.
   double stiffness_N_per_m = 1.2e11;
   // Granite: ν ≈ 0.25; it only scales the tangential spring.
