@@ -2,14 +2,22 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "hmadem/core/parallel.hpp"
 
 namespace hmadem {
 
-void computePairForces(const Particles& particles, const ContactModel& model, double massScale,
-                       double dt, PairContacts& contacts) {
+PairSums pairSumsFor(std::size_t pairCount) {
+  const bool oneThread =
+      omp_get_max_threads() == 1 || static_cast<std::ptrdiff_t>(pairCount) <= kParallelThreshold;
+  return oneThread ? PairSums::kDirect : PairSums::kGather;
+}
+
+void computePairForces(Particles& particles, const ContactModel& model, double massScale, double dt,
+                       PairContacts& contacts, PairSums sums) {
   const auto& pairs = contacts.pairs();
   auto& history = contacts.history();
   auto& results = contacts.results();
@@ -21,45 +29,63 @@ void computePairForces(const Particles& particles, const ContactModel& model, do
   const auto& m = particles.mass;
   const auto& factor = particles.inertiaFactor;  // the inertia's size factor (1 without)
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(pairs.size());
+  auto& force = particles.force;
+  auto& torque = particles.torque;
+  if (sums == PairSums::kDirect) {
+    std::fill(force.begin(), force.end(), Vec3::Zero());
+    std::fill(torque.begin(), torque.end(), Vec3::Zero());
+  }
+  const auto sweep = [&](const auto& law, auto direct) {
+    const auto step = law.step(dt);  // per-sweep coefficients, hoisted out of the loop
+    const double film = 2.0 * law.filmThickness();  // both coated particles' films
+#pragma omp parallel for schedule(static) if (!direct && count > kParallelThreshold)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const std::uint32_t i = pairs[k].i, j = pairs[k].j;
+      const Vec3 d = x[i] - x[j];
+      const double sum = r[i] + r[j];
+      const double reach = sum + film;
+      const double distanceSquared = d.squaredNorm();
+      if (distanceSquared >= reach * reach || distanceSquared == 0.0) {
+        if (touching[k] != 0) {  // a result is zero from the moment its pair separates
+          touching[k] = 0;
+          history[k].active = 0;
+          results[k] = PairContactResult{};
+        }
+        continue;
+      }
+      const double distance = std::sqrt(distanceSquared);
+      ContactGeometry g;
+      g.normal = d / distance;
+      g.overlap = sum - distance;
+      const double armI = r[i] - 0.5 * g.overlap;
+      const double armJ = r[j] - 0.5 * g.overlap;
+      g.relativeVelocity = v[i] - armI * w[i].cross(g.normal) - v[j] - armJ * w[j].cross(g.normal);
+      g.sumRadii = sum;
+      g.effectiveRadius = r[i] * r[j] / sum;
+      const double mi = m[i] * factor[i], mj = m[j] * factor[j];
+      g.effectiveMass = massScale * mi * mj / (mi + mj);
+      g.film = film;
+      const ContactForce f = law.force(g, history[k], step);
+      PairContactResult& out = results[k];
+      out.force = f.normal * g.normal + f.tangential;
+      out.moment = -g.normal.cross(f.tangential);
+      out.armI = armI;
+      out.armJ = armJ;
+      touching[k] = 1;
+      if constexpr (decltype(direct)::value) {  // the gather's operations, in its order
+        force[i] += out.force;
+        torque[i] += out.armI * out.moment;
+        force[j] -= out.force;
+        torque[j] += out.armJ * out.moment;
+      }
+    }
+  };
   std::visit(
       [&](const auto& law) {
-        const auto step = law.step(dt);  // per-sweep coefficients, hoisted out of the loop
-        const double film = 2.0 * law.filmThickness();  // both coated particles' films
-#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
-        for (std::ptrdiff_t k = 0; k < count; ++k) {
-          const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-          const Vec3 d = x[i] - x[j];
-          const double sum = r[i] + r[j];
-          const double reach = sum + film;
-          const double distanceSquared = d.squaredNorm();
-          if (distanceSquared >= reach * reach || distanceSquared == 0.0) {
-            if (touching[k] != 0) {  // a result is zero from the moment its pair separates
-              touching[k] = 0;
-              history[k].active = 0;
-              results[k] = PairContactResult{};
-            }
-            continue;
-          }
-          const double distance = std::sqrt(distanceSquared);
-          ContactGeometry g;
-          g.normal = d / distance;
-          g.overlap = sum - distance;
-          const double armI = r[i] - 0.5 * g.overlap;
-          const double armJ = r[j] - 0.5 * g.overlap;
-          g.relativeVelocity =
-              v[i] - armI * w[i].cross(g.normal) - v[j] - armJ * w[j].cross(g.normal);
-          g.sumRadii = sum;
-          g.effectiveRadius = r[i] * r[j] / sum;
-          const double mi = m[i] * factor[i], mj = m[j] * factor[j];
-          g.effectiveMass = massScale * mi * mj / (mi + mj);
-          g.film = film;
-          const ContactForce f = law.force(g, history[k], step);
-          PairContactResult& out = results[k];
-          out.force = f.normal * g.normal + f.tangential;
-          out.moment = -g.normal.cross(f.tangential);
-          out.armI = armI;
-          out.armJ = armJ;
-          touching[k] = 1;
+        if (sums == PairSums::kDirect) {
+          sweep(law, std::true_type{});
+        } else {
+          sweep(law, std::false_type{});
         }
       },
       model);
@@ -126,8 +152,18 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
       model);
 }
 
-void gatherContactForces(const PairContacts& pairs, const WallContacts& walls,
-                         Particles& particles) {
+void gatherContactForces(const PairContacts& pairs, const WallContacts& walls, Particles& particles,
+                         PairSums sums) {
+  if (sums == PairSums::kDirect) {  // the pairs are summed: the walls come after, in order
+    for (std::size_t c = 0; c < walls.size(); ++c) {
+      const std::size_t p = walls.candidates()[c].particle;
+      for (const WallSlot& slot : walls.slots(c)) {
+        particles.force[p] += slot.force;
+        particles.torque[p] += slot.torque;
+      }
+    }
+    return;
+  }
   const auto& results = pairs.results();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)

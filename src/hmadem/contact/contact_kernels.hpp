@@ -12,18 +12,30 @@
 
 namespace hmadem {
 
-// Narrow phase and contact law of every Verlet pair.
-void computePairForces(const Particles& particles, const ContactModel& law, double massScale,
-                       double dt, PairContacts& contacts);
+// How the pair forces reach the particles' force and torque. kGather: through
+// gatherContactForces, each particle summing its pairs in pair order (any thread count).
+// kDirect: the pair kernel runs on one thread and adds each pair's force and torques to its two
+// particles as it goes, in the same pair order, so the sums are the same bits without the
+// gather's second pass over the results; gatherContactForces then adds the walls only.
+enum class PairSums { kGather, kDirect };
+// kDirect where the pair kernel would run on one thread anyway (one OpenMP thread, or too few
+// pairs to share), kGather otherwise.
+PairSums pairSumsFor(std::size_t pairCount);
+
+// Narrow phase and contact law of every Verlet pair. Every pair's result is written in both
+// modes (contact verification reads it).
+void computePairForces(Particles& particles, const ContactModel& law, double massScale, double dt,
+                       PairContacts& contacts, PairSums sums = PairSums::kGather);
 
 // Narrow phase and contact law of every particle–wall candidate.
 void computeWallForces(const Particles& particles, const std::vector<Wall>& walls,
                        const ContactModel& law, double massScale, double dt,
                        WallContacts& contacts);
 
-// Each particle sums its pair and wall forces in a fixed order into force and torque.
-void gatherContactForces(const PairContacts& pairs, const WallContacts& walls,
-                         Particles& particles);
+// Each particle sums its pair and wall forces in a fixed order into force and torque (kDirect:
+// its wall forces onto the pair sums already there).
+void gatherContactForces(const PairContacts& pairs, const WallContacts& walls, Particles& particles,
+                         PairSums sums = PairSums::kGather);
 
 // Each wall receives the reaction of its contacts (serial, in candidate order: deterministic).
 void accumulateWallLoads(const WallContacts& contacts, std::vector<Wall>& walls);

@@ -80,14 +80,15 @@ bool Simulation::updateNeighbours() {
 }
 
 void Simulation::computeContactForces() {
+  pairSums_ = pairSumsFor(pairs_.size());
   computePairForces(scene_.particles, scene_.particleLaw, scene_.inertialMassScale, scene_.dt,
-                    pairs_);
+                    pairs_, pairSums_);
   computeWallForces(scene_.particles, scene_.walls, scene_.wallLaw, scene_.inertialMassScale,
                     scene_.dt, wallContacts_);
 }
 
 void Simulation::applyContactForces() {
-  gatherContactForces(pairs_, wallContacts_, scene_.particles);
+  gatherContactForces(pairs_, wallContacts_, scene_.particles, pairSums_);
   accumulateWallLoads(wallContacts_, scene_.walls);
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "hmadem/contact/contact_kernels.hpp"
 #include "hmadem/contact/pair_contacts.hpp"
 #include "hmadem/contact/wall_contacts.hpp"
 #include "hmadem/engine/scene.hpp"
@@ -61,6 +62,7 @@ class Simulation {
   VerletGrid grid_;
   PairContacts pairs_;
   WallContacts wallContacts_;
+  PairSums pairSums_ = PairSums::kGather;  // this step's (contact_kernels.hpp)
   std::vector<WallDriver> drivers_;
   ThreadGovernor threads_;
   std::vector<ParticlePair> pairScratch_;
