@@ -25,7 +25,7 @@ PairSums pairSumsFor(std::size_t pairCount);
 // Narrow phase and contact law of every Verlet pair. Every pair's result is written in both
 // modes (contact verification reads it).
 void computePairForces(Particles& particles, const ContactModel& law, double massScale, double dt,
-                       PairContacts& contacts, PairSums sums = PairSums::kGather);
+                       PairContacts& contacts, PairSums sums);
 
 // Narrow phase and contact law of every particle–wall candidate.
 void computeWallForces(const Particles& particles, const std::vector<Wall>& walls,
@@ -35,7 +35,7 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
 // Each particle sums its pair and wall forces in a fixed order into force and torque (kDirect:
 // its wall forces onto the pair sums already there).
 void gatherContactForces(const PairContacts& pairs, const WallContacts& walls, Particles& particles,
-                         PairSums sums = PairSums::kGather);
+                         PairSums sums);
 
 // Each wall receives the reaction of its contacts (serial, in candidate order: deterministic).
 void accumulateWallLoads(const WallContacts& contacts, std::vector<Wall>& walls);

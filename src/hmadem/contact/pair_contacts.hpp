@@ -1,8 +1,9 @@
 #pragma once
 // The particle–particle contact table: the Verlet pairs with their carried history and the force
-// each pair produced this step. Each particle gathers its pairs' forces in a fixed order through a
-// compressed per-particle index, so no two threads ever write the same particle (no atomics) and
-// the sums are the same for any thread count.
+// each pair produced this step. Each particle gathers its pairs' forces in pair order through a
+// compressed per-particle index (on one thread the pair kernel sums them in that same order,
+// contact_kernels.hpp), so no two threads ever write the same particle (no atomics) and the sums
+// are the same for any thread count.
 
 #include <cstdint>
 #include <vector>
