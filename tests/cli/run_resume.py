@@ -45,18 +45,24 @@ def run(*args):
 
 
 def start(scenario, out, *extra):
-    return subprocess.Popen([hmadem, "run", scenario, "-o", out, "--threads", "1", "--set", FAST,
-                             *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    started = time.time()
+    process = subprocess.Popen([hmadem, "run", scenario, "-o", out, "--threads", "1", "--set", FAST,
+                                *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    process.started = started
+    return process
 
 
 def kill_when(process, out, ready, what):
-    """SIGKILL once `ready()` holds and a checkpoint exists; False when the run ended first."""
+    """SIGKILL once `ready()` holds and this process has written a checkpoint (a resumed run killed
+    before its first one would resume from the older one, whose log lacks this resume's line);
+    False when the run ended first."""
     deadline = time.time() + 300 * TIME_FACTOR
     while time.time() < deadline:
         if process.poll() is not None:
             check(False, f"{what}: the run ended before the kill point ({process.returncode})")
             return False
-        if ready() and os.path.exists(os.path.join(out, "checkpoint.bin")):
+        checkpoint = os.path.join(out, "checkpoint.bin")
+        if ready() and os.path.exists(checkpoint) and os.path.getmtime(checkpoint) > process.started:
             process.send_signal(signal.SIGKILL)
             process.wait()
             return True
