@@ -23,11 +23,10 @@ def run(*args):
 
 with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
     mix = f.read()
-# Cut at 9.5 mm, eq. 4-1 adds 2.1 volumes of fine aggregate and 0.4 of binder to each volume of
-# particles: any packing denser than 0.28 is "denser than G_mm". A 40 mm specimen: ~60 particles.
-coarse = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 9.5").replace(
-    "diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 40.0")
-write("coarse.toml", coarse)
+write("superpave-19.toml", mix)
+# The scenario cuts the mix at 9.5 mm: eq. 4-1 then adds 2.1 volumes of fine aggregate and 0.4 of
+# binder to each volume of particles, and any packing denser than 0.28 is "denser than G_mm". A
+# 40 mm specimen: ~60 particles.
 SETTLE = """
 [scenario]
 protocol = "settle"
@@ -36,7 +35,9 @@ seed = 5
 diameter_mm = 100.0
 height_mm = 150.0
 [mix]
-file = "coarse.toml"
+file = "superpave-19.toml"
+cutoff_mm = 9.5
+specimen_height_mm = 40.0
 [contact]
 normal_stiffness_N_per_m = 2.0e4
 [settle]

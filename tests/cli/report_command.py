@@ -12,13 +12,14 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, small_sgc_scenario, write, write_superpave_mix  # noqa: E402
+from cli_support import SMALL_SUPERPAVE, Checks, copy_example_mix, run_command, small_sgc_scenario, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("report_command")
 
-write_superpave_mix(source)
-write("sgc.toml", small_sgc_scenario(seed=3, gyrations=4, n_ini=2, n_des=3, n_max=4))
+copy_example_mix(source)
+write("sgc.toml", small_sgc_scenario(seed=3, gyrations=4, n_ini=2, n_des=3, n_max=4,
+                                   mix=SMALL_SUPERPAVE))
 
 r = run_command(hmadem, "run", "sgc.toml", "-o", "run", "--threads", "1")
 check(r.returncode == 0, f"the small SGC run ends with 0 (got {r.returncode}: {r.stderr[-400:]})")

@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
+from cli_support import Checks, check_refused, check_run_folder, copy_example_mix, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_kneading")
@@ -23,11 +23,7 @@ def run(*args):
 
 
 
-with open(os.path.join(source, "examples/mixes/sma-19.toml")) as f:
-    mix = f.read()
-assert "cutoff_mm = 2.36" in mix
-with open("mix.toml", "w") as f:
-    f.write(mix.replace("cutoff_mm = 2.36", "cutoff_mm = 12.5"))
+copy_example_mix(source, "sma-19")
 
 SCENARIO = """
 [scenario]
@@ -40,6 +36,7 @@ width_mm = 100.0
 height_mm = 75.0
 [mix]
 file = "mix.toml"
+cutoff_mm = 12.5
 [contact]
 law = "burgers"
 [engine]
@@ -109,12 +106,6 @@ cases = [
     (SCENARIO.replace("passes = 4", "passes = 0"), ["kneading.passes"]),
     (SCENARIO.replace("passes = 4", "pases = 4"), ["kneading.pases", "kneading.passes"]),
 ]
-for n, (text, words) in enumerate(cases):
-    name = write(f"bad{n}.toml", text)
-    r = run("run", name, "-o", f"bad{n}")
-    check(r.returncode == 2, f"case {n}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
-    for word in words:
-        check(word in r.stderr, f"case {n}: message mentions '{word}': {r.stderr.strip()[-300:]}")
-    check(not os.path.exists(f"bad{n}"), f"case {n}: nothing written")
+check_refused(check, hmadem, cases)
 
 check.finish()

@@ -19,7 +19,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from cli_support import (Checks, folder_state, run_command, small_settle_scenario,  # noqa: E402
-                         small_sgc_scenario, TIME_FACTOR, write, write_superpave_mix)
+                         small_sgc_scenario, SMALL_SUPERPAVE, TIME_FACTOR, write, copy_example_mix)
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_resume")
@@ -136,8 +136,9 @@ if kill_and_resume(settle, "settle-out", points, "settle"):
     compare("settle-ref", "settle-out", "settle")
 
 # --- sgc: while settling, while seating or starting to gyrate, late in the gyration -----------
-write_superpave_mix(source)
-sgc = write("sgc.toml", small_sgc_scenario(5, 6, 2, 4, 6, snapshot_gyrations=[0, 3, 6]))
+copy_example_mix(source)
+sgc = write("sgc.toml", small_sgc_scenario(5, 6, 2, 4, 6, snapshot_gyrations=[0, 3, 6],
+                                         mix=SMALL_SUPERPAVE))
 r = run("run", sgc, "-o", "sgc-ref", "--threads", "1", "--set", "output.checkpoint_interval_s=0")
 check(r.returncode == 0, f"sgc reference exits 0 ({r.stderr})")
 settle_rows = rows("sgc-ref/settle/curve.csv")
@@ -193,9 +194,7 @@ refused([settle, "-o", "clump-stopped", "--resume", "--set", FAST, *CLUMPS], "cl
 
 # --- vibratory and kneading (the determinism benchmark's cases): midway and late ------------
 for case in ["vibratory", "kneading"]:
-    if not os.path.exists("mix-sma.toml"):
-        with open(os.path.join(source, "examples/mixes/sma-19.toml")) as f:
-            write("mix-sma.toml", f.read().replace("cutoff_mm = 2.36", "cutoff_mm = 12.5"))
+    copy_example_mix(source, "sma-19", "mix-sma.toml")
     # Shortened (a shorter settle and compaction) to keep the test within a minute.
     with open(os.path.join(source, f"bench/determinism/{case}.toml")) as f:
         text = f.read()

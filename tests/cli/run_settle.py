@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import (Checks, check_run_folder, run_command,  # noqa: E402
+from cli_support import (Checks, check_refused, check_run_folder, run_command,  # noqa: E402
                          small_settle_scenario, write)
 
 hmadem, source = sys.argv[1], sys.argv[2]
@@ -90,13 +90,7 @@ cases = [
                       "slip_compaction = 1.0\nslip_compaction_air_exponent = 2.0"),
      ["contact.film.slip_compaction_air_exponent", "settle has no platen"]),
 ]
-for k, (text, words) in enumerate(cases):
-    name = write(f"bad{k}.toml", text)
-    r = run("run", name, "-o", f"bad{k}")
-    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode})")
-    for word in words:
-        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()}")
-    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+check_refused(check, hmadem, cases)
 r = run("run", scenario, "-o", "bad-set", "--set", "mold.diameter_mm=-3")
 check(r.returncode == 2 and "mold.diameter_mm" in r.stderr and "--set" in r.stderr,
       f"bad --set rejected: {r.stderr.strip()}")

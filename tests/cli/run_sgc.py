@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
+from cli_support import Checks, check_refused, check_run_folder, copy_example_mix, mix_overrides, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc")
@@ -25,14 +25,9 @@ def run(*args):
 
 
 
-with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
-    mix = f.read()
-mix = mix.replace("cutoff_mm = 2.36", "cutoff_mm = 4.75")
-mix = mix.replace("diameter_mm = 150.0", "diameter_mm = 100.0").replace("height_mm = 115.0", "height_mm = 50.0")
-with open("mix.toml", "w") as f:
-    f.write(mix)
+copy_example_mix(source)
 
-SCENARIO = """
+SCENARIO = f"""
 [scenario]
 protocol = "sgc"
 seed = 2
@@ -41,7 +36,7 @@ diameter_mm = 100.0
 height_mm = 100.0
 [mix]
 file = "mix.toml"
-pore_pressure = false
+{mix_overrides(4.75, 50.0)}pore_pressure = false
 [contact]
 law = "burgers"
 [settle]
@@ -146,12 +141,6 @@ cases = [
      ["sgc.ram_mass_kg", 'platen = "ram"']),
     (SCENARIO.replace('[sgc]', '[sgc]\nram_mass_kg = 0.0'), ["sgc.ram_mass_kg"]),
 ]
-for k, (text, words) in enumerate(cases):
-    name = write(f"bad{k}.toml", text)
-    r = run("run", name, "-o", f"bad{k}")
-    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
-    for word in words:
-        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()[-300:]}")
-    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+check_refused(check, hmadem, cases)
 
 check.finish()

@@ -15,12 +15,12 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, film_sgc_scenario, run_command, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, copy_example_mix, film_sgc_scenario, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_film")
 
-with open(write_superpave_mix(source, "mix.toml", cutoff_mm=9.5, height_mm=90.0)) as f:
+with open(copy_example_mix(source)) as f:
     mix = f.read()
 
 # The binder film of the mix by the surface-area method (../shared/reference/film-thickness.md):

@@ -16,11 +16,11 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, film_sgc_scenario, run_command, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, copy_example_mix, film_sgc_scenario, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_pore_pressure")
-write_superpave_mix(source, "mix.toml", cutoff_mm=9.5, height_mm=90.0)
+copy_example_mix(source)
 scenario = write("sgc.toml", film_sgc_scenario(
     film='thickness_from = "mastic-shell"\nshell_fraction = 0.57',
     burgers="eta1_MPa_s = 10308.56\nfriction_angle_deg = 5.7",

@@ -8,12 +8,12 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, run_command, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, check_refused, copy_example_mix, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_size_scaling")
 
-write_superpave_mix(source, "mix.toml", cutoff_mm=4.75, height_mm=50.0)
+copy_example_mix(source)
 
 SCENARIO = """
 [scenario]
@@ -24,6 +24,8 @@ diameter_mm = 100.0
 height_mm = 100.0
 [mix]
 file = "mix.toml"
+cutoff_mm = 4.75
+specimen_height_mm = 50.0
 [contact]
 law = "burgers"
 [engine]
@@ -84,12 +86,6 @@ cases = [
     (SCENARIO.replace('protocol = "sgc"', 'protocol = "settle"').split("[sgc]")[0]
      .replace("size_density_scaling_cap = 4.0\n", ""), ["engine.size_density_scaling", "settle"]),
 ]
-for k, (text, words) in enumerate(cases):
-    name = write(f"bad{k}.toml", text)
-    r = run_command(hmadem, "run", name, "-o", f"bad{k}")
-    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
-    for word in words:
-        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()[-300:]}")
-    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+check_refused(check, hmadem, cases)
 
 check.finish()

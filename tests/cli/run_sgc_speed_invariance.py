@@ -12,7 +12,7 @@ real time, and 100 gyrations of this specimen end 5.9 points apart (docs/validat
 left is the skeleton's response to the kinematics: measured 0.06 points apart at N = 50 (9.93 %
 at 30 rpm, 9.99 % at 60 rpm), so a speed dependence brought in by the numerics would show here.
 
-Specimen: write_superpave_mix at a 9.5 mm cut-off, 90 mm high (about 160 particles), a mastic
+Specimen: superpave-19.toml at a 9.5 mm cut-off, 90 mm high (about 160 particles), a mastic
 shell holding 0.57 of the mastic (the lab scenarios' film), seed 3; both runs side by side."""
 import csv
 import os
@@ -20,11 +20,11 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, film_sgc_scenario, write, write_superpave_mix  # noqa: E402
+from cli_support import Checks, copy_example_mix, film_sgc_scenario, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_sgc_speed_invariance")
-write_superpave_mix(source, "mix.toml", cutoff_mm=9.5, height_mm=90.0)
+copy_example_mix(source)
 GYRATIONS = 50
 # table 3.1 at 150 °C x 10: creep slow against a gyration (docstring)
 scenario = write("sgc.toml", film_sgc_scenario(

@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import Checks, check_run_folder, run_command, write  # noqa: E402
+from cli_support import Checks, check_refused, check_run_folder, copy_example_mix, run_command, write  # noqa: E402
 
 hmadem, source = sys.argv[1], sys.argv[2]
 check = Checks("run_vibratory")
@@ -23,11 +23,7 @@ def run(*args):
 
 
 
-with open(os.path.join(source, "examples/mixes/sma-19.toml")) as f:
-    mix = f.read()
-assert "cutoff_mm = 2.36" in mix
-with open("mix.toml", "w") as f:
-    f.write(mix.replace("cutoff_mm = 2.36", "cutoff_mm = 12.5"))
+copy_example_mix(source, "sma-19")
 
 SCENARIO = """
 [scenario]
@@ -39,6 +35,7 @@ diameter_mm = 150.0
 height_mm = 200.0
 [mix]
 file = "mix.toml"
+cutoff_mm = 12.5
 [contact]
 law = "burgers"
 [settle]
@@ -146,12 +143,6 @@ cases = [
                                   "slip_compaction_air_exponent = 2.0\n[settle]"),
      ["contact.film.slip_compaction_air_exponent", "vibratory head"]),
 ]
-for k, (text, words) in enumerate(cases):
-    name = write(f"bad{k}.toml", text)
-    r = run("run", name, "-o", f"bad{k}")
-    check(r.returncode == 2, f"case {k}: exit 2 (got {r.returncode}: {r.stderr.strip()[-300:]})")
-    for word in words:
-        check(word in r.stderr, f"case {k}: message mentions '{word}': {r.stderr.strip()[-300:]}")
-    check(not os.path.exists(f"bad{k}"), f"case {k}: nothing written")
+check_refused(check, hmadem, cases)
 
 check.finish()

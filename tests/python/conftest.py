@@ -8,16 +8,16 @@ import pytest
 import hmadem
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from cli_support import small_sgc_scenario, write_superpave_mix  # noqa: E402
+from cli_support import SMALL_SUPERPAVE, copy_example_mix, small_sgc_scenario  # noqa: E402
 
 SCENARIO = small_sgc_scenario(seed=5, gyrations=3, n_ini=1, n_des=2, n_max=3,
-                              snapshot_gyrations=[0, 3])
+                              snapshot_gyrations=[0, 3], mix=SMALL_SUPERPAVE)
 
 
 @pytest.fixture(scope="session")
 def scenario(tmp_path_factory):
     folder = tmp_path_factory.mktemp("scenario")
-    write_superpave_mix(os.environ["HMADEM_SOURCE_DIR"], str(folder / "mix.toml"))
+    copy_example_mix(os.environ["HMADEM_SOURCE_DIR"], path=str(folder / "mix.toml"))
     (folder / "sgc.toml").write_text(SCENARIO)
     return folder / "sgc.toml"
 

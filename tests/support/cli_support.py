@@ -55,20 +55,27 @@ def run_command(*args, env=None, timeout=600):
                           env=env)
 
 
-def write_superpave_mix(source, path="mix.toml", cutoff_mm=9.5, diameter_mm=100.0, height_mm=60.0):
-    """examples/mixes/superpave-19.toml cut at `cutoff_mm`, its specimen `diameter_mm` x
-    `height_mm`, written to `path`: the small gyratory specimens of the command-line and Python
-    tests (a 9.5 mm cut-off in a 100 mm mold is about a hundred particles)."""
+def copy_example_mix(source, name="superpave-19", path="mix.toml"):
+    """examples/mixes/<name>.toml copied unchanged to `path`, for a scenario's `[mix] file`. The
+    tests vary a mix the way a study does, with the scenario's override keys (`mix_overrides`:
+    `[mix] cutoff_mm` and `specimen_height_mm`, the keys `--set` sets; docs/formats/scenario.md),
+    never by editing its text; the scenario's mold sets the specimen's diameter."""
     import os
-    with open(os.path.join(source, "examples/mixes/superpave-19.toml")) as f:
-        mix = f.read()
-    for old, new in [("cutoff_mm = 2.36", f"cutoff_mm = {cutoff_mm}"),
-                     ("diameter_mm = 150.0", f"diameter_mm = {diameter_mm}"),
-                     ("height_mm = 115.0", f"height_mm = {height_mm}")]:
-        if old not in mix:
-            raise ValueError(f"superpave-19.toml has no {old!r}")
-        mix = mix.replace(old, new)
-    return write(path, mix)
+    import shutil
+    shutil.copy(os.path.join(source, "examples/mixes", name + ".toml"), path)
+    return path
+
+
+def mix_overrides(cutoff_mm, specimen_height_mm=None):
+    """The `[mix]` lines that cut the scenario's mix at `cutoff_mm` and, when given, make its
+    specimen `specimen_height_mm` high at the file's design air voids (which sets its mass)."""
+    height = "" if specimen_height_mm is None else f"specimen_height_mm = {specimen_height_mm:g}\n"
+    return f"cutoff_mm = {cutoff_mm:g}\n{height}"
+
+
+# superpave-19.toml cut at 9.5 mm, 60 mm high: the small gyratory specimens of the command-line and
+# Python tests (about a hundred particles in a 100 mm mold).
+SMALL_SUPERPAVE = mix_overrides(9.5, 60.0)
 
 
 GAP_GRADED_MIX = """
@@ -132,9 +139,10 @@ n_max = {n_max}
 target_inertial_number = {inertial_number:g}"""
 
 
-def small_sgc_scenario(seed, gyrations, n_ini, n_des, n_max, snapshot_gyrations=None):
-    """The text of a short gyratory run on write_superpave_mix's mix.toml: a 100 mm mold, Burgers
-    contacts without the film, a half-second settle at mass scale 25, `gyrations` gyrations."""
+def small_sgc_scenario(seed, gyrations, n_ini, n_des, n_max, snapshot_gyrations=None, mix=""):
+    """The text of a short gyratory run on the mix in mix.toml: a 100 mm mold, Burgers contacts
+    without the film, a half-second settle at mass scale 25, `gyrations` gyrations; `mix` lines go
+    under [mix] (SMALL_SUPERPAVE for a copy of superpave-19.toml)."""
     snapshots = f"snapshot_gyrations = {list(snapshot_gyrations)}\n" if snapshot_gyrations else ""
     return f"""
 [scenario]
@@ -145,7 +153,7 @@ diameter_mm = 100.0
 height_mm = 150.0
 [mix]
 file = "mix.toml"
-[contact]
+{mix}[contact]
 law = "burgers"
 {_short_sgc(0.5, gyrations, n_ini, n_des, n_max, 2e-2)}
 {snapshots}[output]
@@ -155,10 +163,10 @@ record_interval_s = 0.05
 
 def film_sgc_scenario(film="", burgers="", gyrations=2, n_ini=1, n_des=2, n_max=2,
                       snapshot_gyrations=(0, 2), law="burgers", mix=""):
-    """The text of a short gyratory run with the mastic film on write_superpave_mix's mix.toml
-    (at a 9.5 mm cut-off, 90 mm high: about 160 particles): a 100 mm mold, seed 3, a 0.4 s settle
-    at mass scale 25, I = 1e-2. `film` and `burgers` are lines put under [contact.film] and
-    [contact.burgers], `mix` lines under [mix]."""
+    """The text of a short gyratory run with the mastic film on a copy of superpave-19.toml in
+    mix.toml (`copy_example_mix`), cut at 9.5 mm, 90 mm high: about 160 particles; a 100 mm mold,
+    seed 3, a 0.4 s settle at mass scale 25, I = 1e-2. `film` and `burgers` are lines put under
+    [contact.film] and [contact.burgers], `mix` lines under [mix]."""
     snapshots = f"snapshot_gyrations = {list(snapshot_gyrations)}\n" if snapshot_gyrations else ""
     return f"""
 [scenario]
@@ -169,7 +177,7 @@ diameter_mm = 100.0
 height_mm = 250.0
 [mix]
 file = "mix.toml"
-{mix}
+{mix_overrides(9.5, 90.0)}{mix}
 [contact]
 law = "{law}"
 [contact.burgers]
@@ -255,3 +263,18 @@ def check_run_folder(check, folder, files=(), columns=(), keys=()):
     for key in FINAL_KEYS:
         check(key in summary.get("final", {}), f"summary.final has {key}")
     return rows, summary
+
+
+def check_refused(check, hmadem, cases, prefix="bad"):
+    """Runs `hmadem run` on each (scenario text, words) of `cases` and checks that it is refused
+    before any work: exit code 2, a message that has every one of `words` (the key, the expected
+    range), and no output folder."""
+    import os
+    for k, (text, words) in enumerate(cases):
+        name = write(f"{prefix}{k}.toml", text)
+        r = run_command(hmadem, "run", name, "-o", f"{prefix}{k}")
+        message = r.stderr.strip()[-300:]
+        check(r.returncode == 2, f"{prefix} case {k}: exit 2 (got {r.returncode}: {message})")
+        for word in words:
+            check(word in r.stderr, f"{prefix} case {k}: message mentions '{word}': {message}")
+        check(not os.path.exists(f"{prefix}{k}"), f"{prefix} case {k}: nothing written")
