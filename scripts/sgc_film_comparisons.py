@@ -6,8 +6,12 @@ laboratory curve.
 
     scripts/sgc_film_comparisons.py OUT [--jobs 2] [--cases base,angle-0,...]
 
-Each case is `hmadem run examples/lab/sgc-tfhrc-20rap.toml` with the calibrated set and one
-change (--set), one thread, into OUT/<case> (a finished case is not run again). Prints the
+The cases run as one `hmadem study` (docs/formats/study.md) of examples/lab/sgc-tfhrc-20rap.toml
+with the calibrated set: a factor `case` whose levels are the changes (--set), a packing factor
+(`scenario.seed`, 1 unless a case says), `seeds = "replicate"` so that every case shares the base
+run's packing, one specimen a case, `--jobs` at a time with one thread each, into the study folder
+OUT (OUT/specimens/<case>-1; run again with the same --cases to go on where it stopped:
+`--resume`). Prints the
 markdown table of the page: %G_mm at N = 0, 1, 6, 10, 20, 30, 50, the gain from N = 1 to 50, the
 least-squares slope of %G_mm against log10 N over 1 ≤ N ≤ 50, the air voids lost over N = 25–50
 divided by those lost over 0–25 (the issue's levelling-off measure), the mean platen pressure the
@@ -16,7 +20,6 @@ largest inertial number,
 the mass scale S and the largest sphere overlap."""
 import argparse
 import os
-from concurrent.futures import ProcessPoolExecutor
 
 import hmadem_module
 from compaction_curves import lab_mean, slope_per_decade
@@ -75,13 +78,25 @@ CASES = {
 }
 
 
-def run_case(out, name):
-    hmadem = hmadem_module.load()
-    folder = os.path.join(out, name)
-    if os.path.exists(os.path.join(folder, "summary.json")):
-        return name
-    hmadem.run(SCENARIO, folder, set={**CALIBRATED, **CASES[name]}, threads=1, force=True)
-    return name
+def toml_value(value):
+    return f'"{value}"' if isinstance(value, str) else f"{value!r}"
+
+
+def study_plan(names):
+    """The study plan of the cases `names`: each case a [[run]] row with its level of `case`
+    (its --set changes but the seed) and of `packing` (its scenario.seed, default 1)."""
+    lines = ["[study]", f'base = "{SCENARIO}"', "replicates = 1", 'seeds = "replicate"',
+             'take = "end"', "set = [" + ", ".join(f'"{k}={v}"' for k, v in CALIBRATED.items()) + "]",
+             "", "[factors.case]"]
+    for code, name in enumerate(names):
+        sets = ", ".join(f'"{k}={v}"' for k, v in CASES[name].items() if k != "scenario.seed")
+        lines.append(f'levels."{name}" = {{ code = {code}, set = [{sets}] }}')
+    lines += ["", "[factors.packing]", 'key = "scenario.seed"', ""]
+    for name in names:
+        packing = CASES[name].get("scenario.seed", 1)
+        lines += ["[[run]]", f"id = {toml_value(name)}", f"case = {toml_value(name)}",
+                  f"packing = {packing}", ""]
+    return "\n".join(lines)
 
 
 def gmm_by_gyration(curve):
@@ -110,14 +125,16 @@ def main():
     unknown = [n for n in names if n not in CASES]
     if unknown:
         parser.error(f"unknown case(s) {unknown}; known: {', '.join(CASES)}")
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        list(pool.map(run_case, [args.out] * len(names), names))
     hmadem = hmadem_module.load()
+    plan = os.path.abspath(args.out.rstrip("/") + ".plan.toml")
+    with open(plan, "w") as f:
+        f.write(study_plan(names))
+    study = hmadem.study(plan, args.out, jobs=args.jobs, resume=os.path.isdir(args.out))
     print("| run | N = 0 | 1 | 6 | 10 | 20 | 30 | 50 | gain 1→50 | per decade | lost 25–50 / 0–25 "
           "| mean p (kPa) | max I | S | max overlap (% of R_a + R_b) |")
     print("|" + "---|" * 15)
     for name in names:
-        result = hmadem.open_run(os.path.join(args.out, name))
+        result = study.specimen(f"{name}-1")
         summary = result.summary
         print(row(name, gmm_by_gyration(result.curve),
                   [f"{summary['sgc']['mean_pressure_kPa']:.0f}",

@@ -14,8 +14,11 @@ so the tables copy them unchanged).
 
 The cases are a hand-picked list, not a factorial: one-factor sweeps around one base run that
 share its packing (seed) or its mass scale (scale_from, same_as), each writing its own mix file
-(specimen size, cut-off). A study plan cannot express that (its specimens get distinct seeds and
---set overrides only), so the list stays here.
+(specimen size, cut-off). A study plan now expresses shared seeds (`seeds = "replicate"`, a
+packing factor) and the mix changes (`mix.cutoff_mm`, `mix.specimen_height_mm`), as
+scripts/sgc_film_comparisons.py uses them; what it cannot express is a run whose --set depends on
+another run's result (scale_from: the angle sweep at the base run's automatic mass scale), so the
+list stays here.
 """
 import argparse
 import csv

@@ -82,6 +82,77 @@ diameter_mm = [100, 150, 175]
   EXPECT_EQ(specimens[3].name, "2-1");
 }
 
+// seeds = "replicate": replicate r of every row gets seed + r - 1 (the rows share their packings);
+// a factor keyed scenario.seed sets the first seed of its rows instead, and only the study's own
+// scenario.seed override is written (last, so that it is the one a run reads).
+TEST(StudyPlan, CommonSeedsPerReplicateAndAPackingFactor) {
+  TempDir dir;
+  const std::string factors = R"(
+[factors.angle]
+key = "sgc.angle_deg"
+[factors.packing]
+key = "scenario.seed"
+[[run]]
+angle = 1.25
+packing = 1
+[[run]]
+angle = 2.0
+packing = 1
+[[run]]
+angle = 1.25
+packing = 5
+)";
+  const std::vector<std::int64_t> common = {7, 8, 7, 8, 7, 8};
+  const auto plain = expandSpecimens(parse(dir, R"(
+[study]
+base = "base.toml"
+replicates = 2
+seed = 7
+seeds = "replicate"
+[factors.angle]
+key = "sgc.angle_deg"
+[grid]
+angle = [1.0, 1.25, 2.0]
+)"));
+  ASSERT_EQ(plain.size(), common.size());
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_EQ(plain[k].seed, common[k]) << plain[k].name;
+    EXPECT_EQ(plain[k].overrides.back(), "scenario.seed=" + std::to_string(common[k]));
+  }
+  // A one-factor sweep's control: a level that sets nothing, beside one that does.
+  const auto sweep = expandSpecimens(parse(dir, R"(
+[study]
+base = "base.toml"
+replicates = 1
+seeds = "replicate"
+[factors.case]
+levels.base = { code = 0 }
+levels.static = { code = 1, set = ["sgc.angle_deg=0"] }
+[grid]
+case = ["base", "static"]
+)"));
+  ASSERT_EQ(sweep.size(), 2u);
+  EXPECT_EQ(sweep[0].overrides, (std::vector<std::string>{"scenario.seed=1"}));
+  EXPECT_EQ(sweep[1].overrides, (std::vector<std::string>{"sgc.angle_deg=0", "scenario.seed=1"}));
+  for (const std::string rule : {"specimen", "replicate"}) {
+    const auto specimens =
+        expandSpecimens(parse(dir, "[study]\nbase = \"base.toml\"\nreplicates = 2\nseeds = \"" +
+                                       rule + "\"\n" + factors));
+    const std::vector<std::int64_t> expected = {1, 2, 1, 2, 5, 6};
+    ASSERT_EQ(specimens.size(), expected.size());
+    for (std::size_t k = 0; k < specimens.size(); ++k) {
+      EXPECT_EQ(specimens[k].seed, expected[k]) << rule << " " << specimens[k].name;
+      const auto& o = specimens[k].overrides;
+      EXPECT_EQ(
+          std::count_if(o.begin(), o.end(),
+                        [](const std::string& x) { return x.rfind("scenario.seed=", 0) == 0; }),
+          1);
+      EXPECT_EQ(o.back(), "scenario.seed=" + std::to_string(expected[k]));
+      EXPECT_EQ(specimens[k].codes.at("packing"), k < 4 ? 1.0 : 5.0);
+    }
+  }
+}
+
 TEST(StudyPlan, RowsWithLabelledLevels) {
   TempDir dir;
   std::ofstream(dir.path / "vib.toml") << "[scenario]\nprotocol = \"vibratory\"\n";
@@ -151,6 +222,15 @@ TEST(StudyPlan, BadPlansNameTheKey) {
       {"[study]\nbase = \"base.toml\"\nset = [\"mold.height_mm\"]\n[grid]\n", "study.set"},
       {"[study]\nbase = \"base.toml\"\ntake = \"middle\"\n", "study.take"},
       {head + "[grid]\nh = [1, 2\n", "plan.toml"},
+      {"[study]\nbase = \"base.toml\"\nseeds = \"row\"\n[grid]\n", "study.seeds"},
+      {"[study]\nbase = \"base.toml\"\n[factors.g]\nlevels.a = { code = 1 }\n[grid]\ng = [\"a\"]\n",
+       "changes nothing"},
+      // The seed is the study's: a set that names it would be overwritten without a word.
+      {"[study]\nbase = \"base.toml\"\nset = [\"scenario.seed=3\"]\n[grid]\n", "study.set[0]"},
+      {head + "levels.1 = { set = [\"scenario.seed=4\"] }\n[grid]\nh = [1]\n", "seed"},
+      {"[study]\nbase = \"base.toml\"\n[factors.packing]\nkey = \"scenario.seed\"\n[grid]\n"
+       "packing = [1.5]\n",
+       "is not a seed"},
   };
   for (const auto& [text, word] : cases) {
     try {

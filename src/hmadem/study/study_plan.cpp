@@ -4,6 +4,7 @@
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -14,6 +15,8 @@
 
 namespace hmadem::study {
 namespace {
+
+constexpr std::int64_t kMaxSeed = std::int64_t{1} << 53;
 
 namespace fs = std::filesystem;
 using input::IntRange;
@@ -49,14 +52,23 @@ std::string tomlText(const LevelValue& v) {
   return out + "\"";
 }
 
-// `set = ["section.key=value", ...]`, each as `hmadem run --set` would take it.
+// `set = ["section.key=value", ...]`, each as `hmadem run --set` would take it. The seed is the
+// study's to give ([study] seed and seeds, or a factor keyed scenario.seed): a `set` that names it
+// would be overwritten by the seed the study appends, so it is refused.
 std::vector<std::string> overrides(TomlReader& t, const std::string& key) {
   std::vector<std::string> set = t.texts(key, {});
   for (std::size_t i = 0; i < set.size(); ++i) {
+    const std::string where = fmt::format("{}[{}]", key, i);
+    std::string overridden;
     try {
-      input::parseOverride(set[i]);
+      overridden = input::parseOverride(set[i]).key;
     } catch (const InputError& e) {
-      t.fail(fmt::format("{}[{}]", key, i), e.what(), "section.key=value as for hmadem run --set");
+      t.fail(where, e.what(), "section.key=value as for hmadem run --set");
+    }
+    if (overridden == kSeedKey) {
+      t.fail(where, "the study gives every specimen its seed",
+             "no scenario.seed here: [study] seed and seeds, or a factor with key = "
+             "\"scenario.seed\"");
     }
   }
   return set;
@@ -199,6 +211,14 @@ void checkRows(const StudyPlan& plan) {
                         const std::string& expected) {
     throw InputError({plan.file, key, std::nullopt, expected}, problem);
   };
+  // A level that sets nothing is the sweep's control (the base case); a factor all of whose
+  // levels set nothing changes nothing.
+  for (const auto& f : plan.factors) {
+    const bool sets = std::any_of(f.levels.begin(), f.levels.end(),
+                                  [](const auto& level) { return !level.second.set.empty(); });
+    if (f.key.empty() && !sets)
+      fail("factors." + f.name, "the factor changes nothing", "a key, or levels with set");
+  }
   for (const auto& row : plan.rows) {
     for (const auto& f : plan.factors) {
       const std::string key = "run " + row.id + "." + f.name;
@@ -214,8 +234,12 @@ void checkRows(const StudyPlan& plan) {
         fail(key, "level '" + it->second.label + "' has no number",
              "a numeric level or a code under factors." + f.name + ".levels");
       }
-      if (f.key.empty() && !(level && !level->set.empty())) {
-        fail("factors." + f.name, "the factor changes nothing", "a key, or levels with set");
+      const std::optional<double> seed = it->second.number;
+      if (f.key == kSeedKey && (!seed || (level && level->value) || *seed < 0 ||
+                                *seed > double(kMaxSeed) || std::floor(*seed) != *seed)) {
+        fail(key, "level '" + it->second.label + "' is not a seed",
+             fmt::format("the seed itself, an integer in [0, {}] (no value under levels)",
+                         kMaxSeed));
       }
     }
   }
@@ -229,7 +253,10 @@ StudyPlan readPlan(TomlReader& root, const std::string& dir) {
     TomlReader study = root.section("study");
     plan.baseScenario = scenarioPath(study, "base", dir);
     plan.replicates = static_cast<int>(study.integer("replicates", IntRange::closed(1, 1000), 3));
-    plan.seed = study.integer("seed", IntRange::closed(0, std::int64_t{1} << 53), 1);
+    plan.seed = study.integer("seed", IntRange::closed(0, kMaxSeed), 1);
+    plan.seeds = study.choice("seeds", {"specimen", "replicate"}, "specimen") == "replicate"
+                     ? SeedRule::perReplicate
+                     : SeedRule::perSpecimen;
     plan.layers = static_cast<int>(study.integer("layers", IntRange::closed(1, 1000), 10));
     plan.regions = static_cast<int>(study.integer("regions", IntRange::closed(1, 1000), 6));
     plan.set = overrides(study, "set");
@@ -303,13 +330,17 @@ std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan) {
       s.name = row.id + "-" + std::to_string(r);
       s.row = &row;
       s.replicate = r;
-      s.seed = plan.seed + static_cast<std::int64_t>(s.number);
+      s.seed = plan.seeds == SeedRule::perReplicate
+                   ? plan.seed + (r - 1)
+                   : plan.seed + static_cast<std::int64_t>(s.number);
       s.overrides = plan.set;
       s.baseScenario = plan.baseScenario;
       for (const auto& f : plan.factors) {
         const LevelValue& v = row.levels.at(f.name);
         const FactorLevel* level = f.levels.empty() ? nullptr : &f.levels.at(v.label);
-        if (!f.key.empty()) {
+        if (f.key == kSeedKey) {
+          s.seed = static_cast<std::int64_t>(*v.number) + (r - 1);  // a packing factor
+        } else if (!f.key.empty()) {
           s.overrides.push_back(f.key + "=" +
                                 (level && level->value ? *level->value : tomlText(v)));
         }

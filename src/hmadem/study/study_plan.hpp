@@ -1,7 +1,7 @@
 #pragma once
 // A study plan (docs/formats/study.md): a base scenario, factors that change it through scenario
 // key overrides (`hmadem run --set`), the specimens to run (explicit `[[run]]` rows, as table 7.1
-// of the founding document, or a full factorial `[grid]`), replicates with distinct seeds, where
+// of the founding document, or a full factorial `[grid]`), replicates and their seeds, where
 // each specimen is taken (at a target air-void content, chapter 7: about 5 %) and the groups of
 // rows that the correlation tables 7.2–7.6 compare.
 
@@ -50,11 +50,20 @@ struct CorrelationGroup {
   std::vector<std::string> rows;  // row ids; empty: every row
 };
 
+// Which seed a specimen runs with. perSpecimen: specimen k (0-based over the study) gets seed + k,
+// every specimen its own packing (chapter 7). perReplicate: replicate r of every row gets
+// seed + r − 1, so that the rows are compared on the same packings (common random numbers: a
+// one-factor sweep then shows the factor, not the packing-to-packing scatter). A factor keyed
+// `scenario.seed` (a packing factor) sets the first seed of its rows under either rule.
+enum class SeedRule { perSpecimen, perReplicate };
+inline constexpr const char* kSeedKey = "scenario.seed";
+
 struct StudyPlan {
-  std::string file;              // the plan's path
-  std::string baseScenario;      // absolute path of the base scenario
-  int replicates = 3;            // chapter 7: three specimens per condition
-  std::int64_t seed = 1;         // specimen k (0-based over the study) runs with seed + k
+  std::string file;          // the plan's path
+  std::string baseScenario;  // absolute path of the base scenario
+  int replicates = 3;        // chapter 7: three specimens per condition
+  std::int64_t seed = 1;     // the first seed (SeedRule says which specimen gets which)
+  SeedRule seeds = SeedRule::perSpecimen;
   std::vector<std::string> set;  // overrides for every specimen
   TakeAt takeAt = TakeAt::targetAirVoids;
   double targetAirVoids_pct = 5.0;
@@ -85,7 +94,7 @@ StudyPlan parseStudyPlan(const std::string& text, const std::string& file, const
 // Every base scenario the plan uses: the study's first, then those levels name, sorted.
 std::vector<std::string> baseScenarios(const StudyPlan& plan);
 
-// Rows × replicates in row order, replicates innermost; seeds distinct.
+// Rows × replicates in row order, replicates innermost; seeds by the plan's SeedRule.
 std::vector<SpecimenSpec> expandSpecimens(const StudyPlan& plan);
 
 }  // namespace hmadem::study
