@@ -16,8 +16,15 @@ PairSums pairSumsFor(std::size_t pairCount) {
   return oneThread ? PairSums::kDirect : PairSums::kGather;
 }
 
-void computePairForces(Particles& particles, const ContactModel& model, double massScale, double dt,
-                       PairContacts& contacts, PairSums sums) {
+namespace {
+
+// The pair kernel. Own region (kOwnRegion): its own parallel loop, or one thread with kDirect.
+// Shared: a work-shared loop of the caller's parallel region (kGather), no barrier at its end.
+enum class Loop { kOwnRegion, kShared };
+
+template <Loop loop>
+void pairForces(Particles& particles, const ContactModel& model, double massScale, double dt,
+                PairContacts& contacts, PairSums sums) {
   const auto& pairs = contacts.pairs();
   auto& history = contacts.history();
   auto& results = contacts.results();
@@ -38,8 +45,10 @@ void computePairForces(Particles& particles, const ContactModel& model, double m
   const auto sweep = [&](const auto& law, auto direct) {
     const auto step = law.step(dt);  // per-sweep coefficients, hoisted out of the loop
     const double film = 2.0 * law.filmThickness();  // both coated particles' films
-#pragma omp parallel for schedule(static) if (!direct && count > kParallelThreshold)
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
+    // flatten: the law's force() and its helpers inlined into the loop body. Without it g++ 12
+    // calls LinearLaw::force out of line from this lambda; with it a step is 8–12 % faster on one
+    // thread and 10–19 % on two (bench/RESULTS.md, "One parallel region a step").
+    const auto pair = [&](std::ptrdiff_t k) __attribute__((flatten)) {
       const std::uint32_t i = pairs[k].i, j = pairs[k].j;
       const Vec3 d = x[i] - x[j];
       const double sum = r[i] + r[j];
@@ -51,7 +60,7 @@ void computePairForces(Particles& particles, const ContactModel& model, double m
           history[k].active = 0;
           results[k] = PairContactResult{};
         }
-        continue;
+        return;
       }
       const double distance = std::sqrt(distanceSquared);
       ContactGeometry g;
@@ -78,6 +87,13 @@ void computePairForces(Particles& particles, const ContactModel& model, double m
         force[j] -= out.force;
         torque[j] += out.armJ * out.moment;
       }
+    };
+    if constexpr (loop == Loop::kShared) {
+#pragma omp for schedule(static) nowait
+      for (std::ptrdiff_t k = 0; k < count; ++k) pair(k);
+    } else {
+#pragma omp parallel for schedule(static) if (!direct && count > kParallelThreshold)
+      for (std::ptrdiff_t k = 0; k < count; ++k) pair(k);
     }
   };
   std::visit(
@@ -91,16 +107,15 @@ void computePairForces(Particles& particles, const ContactModel& model, double m
       model);
 }
 
-void computeWallForces(const Particles& particles, const std::vector<Wall>& walls,
-                       const ContactModel& model, double massScale, double dt,
-                       WallContacts& contacts) {
+template <Loop loop>
+void wallForces(const Particles& particles, const std::vector<Wall>& walls,
+                const ContactModel& model, double massScale, double dt, WallContacts& contacts) {
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(contacts.size());
   std::visit(
       [&](const auto& law) {
         const auto step = law.step(dt);
         const double film = law.filmThickness();  // the particle's film against a bare wall
-#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
-        for (std::ptrdiff_t c = 0; c < count; ++c) {
+        const auto contact = [&](std::ptrdiff_t c) __attribute__((flatten)) {  // as `pair`
           const WallCandidate candidate = contacts.candidates()[c];
           const std::size_t p = candidate.particle;
           const Wall& wall = walls[candidate.wall];
@@ -147,9 +162,40 @@ void computeWallForces(const Particles& particles, const std::vector<Wall>& wall
           for (std::size_t s = used; s < kWallSlots; ++s) {
             if (slots[s].used != 0) slots[s] = WallSlot{};
           }
+        };
+        if constexpr (loop == Loop::kShared) {
+#pragma omp for schedule(static) nowait
+          for (std::ptrdiff_t c = 0; c < count; ++c) contact(c);
+        } else {
+#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
+          for (std::ptrdiff_t c = 0; c < count; ++c) contact(c);
         }
       },
       model);
+}
+
+}  // namespace
+
+void computePairForces(Particles& particles, const ContactModel& model, double massScale, double dt,
+                       PairContacts& contacts, PairSums sums) {
+  pairForces<Loop::kOwnRegion>(particles, model, massScale, dt, contacts, sums);
+}
+
+void sharePairForces(Particles& particles, const ContactModel& model, double massScale, double dt,
+                     PairContacts& contacts) {
+  pairForces<Loop::kShared>(particles, model, massScale, dt, contacts, PairSums::kGather);
+}
+
+void computeWallForces(const Particles& particles, const std::vector<Wall>& walls,
+                       const ContactModel& model, double massScale, double dt,
+                       WallContacts& contacts) {
+  wallForces<Loop::kOwnRegion>(particles, walls, model, massScale, dt, contacts);
+}
+
+void shareWallForces(const Particles& particles, const std::vector<Wall>& walls,
+                     const ContactModel& model, double massScale, double dt,
+                     WallContacts& contacts) {
+  wallForces<Loop::kShared>(particles, walls, model, massScale, dt, contacts);
 }
 
 void gatherContactForces(const PairContacts& pairs, const WallContacts& walls, Particles& particles,
@@ -164,32 +210,9 @@ void gatherContactForces(const PairContacts& pairs, const WallContacts& walls, P
     }
     return;
   }
-  const auto& results = pairs.results();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (std::ptrdiff_t p = 0; p < n; ++p) {
-    Vec3 force = Vec3::Zero();
-    Vec3 torque = Vec3::Zero();
-    for (std::uint32_t e = pairs.entryBegin(p); e < pairs.entryEnd(p); ++e) {
-      const std::uint32_t code = pairs.entry(e);
-      const PairContactResult& r = results[code >> 1];
-      if ((code & 1u) == 0) {
-        force += r.force;
-        torque += r.armI * r.moment;
-      } else {
-        force -= r.force;
-        torque += r.armJ * r.moment;
-      }
-    }
-    for (std::uint32_t c = walls.candidateBegin(p); c < walls.candidateEnd(p); ++c) {
-      for (const WallSlot& slot : walls.slots(c)) {
-        force += slot.force;
-        torque += slot.torque;
-      }
-    }
-    particles.force[p] = force;
-    particles.torque[p] = torque;
-  }
+  for (std::ptrdiff_t p = 0; p < n; ++p) gatherParticleForces(pairs, walls, particles, p);
 }
 
 void accumulateWallLoads(const WallContacts& contacts, std::vector<Wall>& walls) {

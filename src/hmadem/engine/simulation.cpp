@@ -6,6 +6,7 @@
 
 #include "hmadem/contact/contact_kernels.hpp"
 #include "hmadem/core/error.hpp"
+#include "hmadem/engine/parallel_step.hpp"
 #include "hmadem/engine/scene_state.hpp"
 #include "hmadem/motion/clump_integrator.hpp"
 #include "hmadem/motion/leapfrog.hpp"
@@ -20,9 +21,15 @@ void Simulation::step() {
   threads_.beginStep();
   driveWalls();
   const bool rebuilt = updateNeighbours();
-  computeContactForces();
-  applyContactForces();
-  integrate();
+  pairSums_ = pairSumsFor(pairs_.size());
+  if (pairSums_ == PairSums::kGather) {  // several threads: one region for all of it
+    movedSquared_ = parallelForcesAndMotion(scene_, pairs_, wallContacts_, &grid_.reference());
+    integrateBodies();
+  } else {
+    computeContactForces();
+    applyContactForces();
+    integrate();
+  }
   scene_.time += scene_.dt;
   ++scene_.step;
   threads_.endStep(rebuilt);
@@ -80,7 +87,6 @@ bool Simulation::updateNeighbours() {
 }
 
 void Simulation::computeContactForces() {
-  pairSums_ = pairSumsFor(pairs_.size());
   computePairForces(scene_.particles, scene_.particleLaw, scene_.inertialMassScale, scene_.dt,
                     pairs_, pairSums_);
   computeWallForces(scene_.particles, scene_.walls, scene_.wallLaw, scene_.inertialMassScale,
@@ -95,7 +101,13 @@ void Simulation::applyContactForces() {
 void Simulation::integrate() {
   const LeapfrogSettings settings{scene_.gravity, scene_.localDamping, scene_.inertialMassScale};
   movedSquared_ = integrateLeapfrog(scene_.particles, settings, scene_.dt, &grid_.reference());
-  if (!scene_.bodies.empty()) integrateClumps(scene_.bodies, scene_.particles, settings, scene_.dt);
+  integrateBodies();
+}
+
+void Simulation::integrateBodies() {
+  if (scene_.bodies.empty()) return;
+  const LeapfrogSettings settings{scene_.gravity, scene_.localDamping, scene_.inertialMassScale};
+  integrateClumps(scene_.bodies, scene_.particles, settings, scene_.dt);
 }
 
 void Simulation::persist(StateArchive& archive) {

@@ -57,6 +57,7 @@ class Simulation {
   void computeContactForces();
   void applyContactForces();
   void integrate();
+  void integrateBodies();  // the clumps, after their members' forces are summed
 
   Scene scene_;
   VerletGrid grid_;
