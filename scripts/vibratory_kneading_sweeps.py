@@ -2,23 +2,25 @@
 """Runs the small-specimen sweeps of docs/validation/vibratory.md and kneading.md and plots them.
 
   scripts/vibratory_kneading_sweeps.py HMADEM OUT_DIR [--plot-only] [--cutoff-mm 9.5] [--only vib|knead]
+                                       [--jobs 2]
 
-Every run is `hmadem run examples/{vibratory,kneading}-sma.toml` with `--set` overrides (printed
-and written to OUT_DIR/runs.txt), one thread each, one after the other. The specimens are SMALL on
-purpose (the SMA 19 mix cut at --cutoff-mm, default 9.5 mm, so a few hundred to a thousand
-particles) and the times short: the development machine has two cores shared by a team. The
-figures go to OUT_DIR/*.png (docs/validation/ keeps copies). curve.csv is read by the hmadem
-Python module (hmadem.read_csv, the program's own reader).
+Each sweep (vibratory, kneading) is one `hmadem study` (docs/formats/study.md) into
+OUT_DIR/vibratory and OUT_DIR/kneading: a factor `run` whose levels are the runs below (their
+--set overrides and the example they start from), one specimen each, `--jobs` at a time with one
+thread each (OUT_DIR/<sweep>/logs/ has each run's console; run the same command again to go on
+where it stopped). The specimens are SMALL on purpose (the SMA 19 mix cut at --cutoff-mm, default
+9.5 mm, so a few hundred to a thousand particles) and the times short: the development machine
+has two cores shared by a team. The figures go to OUT_DIR/*.png (docs/validation/ keeps copies).
+curve.csv is read by the hmadem Python module (hmadem.read_csv, the program's own reader).
 
-The runs are one-factor-at-a-time sweeps around one point, all with the example's seed, some with
-paired values (a force that follows the frequency, passes that follow the speed setting): a
-study plan's [grid] (a full factorial, every specimen its own seed) cannot express them.
+The runs are one-factor-at-a-time sweeps around one point, some with paired values (a force that
+follows the frequency, passes that follow the speed setting): each is a level of the factor `run`
+with its own `set`, and `seeds = "replicate"` gives every run the examples' seed (1), so that the
+sweeps compare one packing.
 """
 import argparse
 import os
-import subprocess
-import sys
-import time
+import shutil
 
 import matplotlib
 
@@ -60,31 +62,41 @@ KNEADING = {
 }
 
 
+SWEEPS = {"vib": ("vibratory", VIBRATORY), "knead": ("kneading", KNEADING)}
+
+
 def read_curve(out, name):
-    path = os.path.join(out, name, "curve.csv")
+    sweep = "vibratory" if name.startswith("v_") else "kneading"
+    path = os.path.join(out, sweep, "specimens", f"{name}-1", "curve.csv")
     if not os.path.isfile(path):
         return None
     c = hmadem.read_csv(path)
     return c if c and len(next(iter(c.values()))) > 0 else None
 
 
-def run_all(hmadem, out, cutoff, runs):
+def study_plan(cutoff, runs):
+    """The study plan of a sweep: one [[run]] row per run, each the level of the factor `run`
+    that starts from its example with its overrides."""
+    quoted = lambda sets: ", ".join(f'"{x}"' for x in sets)  # noqa: E731
+    lines = ["[study]", f'base = "{os.path.join(ROOT, "examples", "vibratory-sma.toml")}"',
+             "replicates = 1", "seed = 1", 'seeds = "replicate"', 'take = "end"',
+             f"set = [{quoted([f'mix.cutoff_mm={cutoff}'] + SETTLE)}]", "", "[factors.run]"]
+    for code, (name, (example, sets)) in enumerate(runs.items()):
+        base = os.path.join(ROOT, "examples", f"{example}-sma.toml")
+        lines.append(f'levels.{name} = {{ code = {code}, set = [{quoted(sets)}], base = "{base}" }}')
+    lines.append("")
+    for name in runs:
+        lines += ["[[run]]", f'id = "{name}"', f'run = "{name}"', ""]
+    return "\n".join(lines)
+
+
+def run_sweep(out, sweep, cutoff, runs, jobs):
     os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, "runs.txt"), "a") as log:
-        for name, (example, sets) in runs.items():
-            if os.path.isfile(os.path.join(out, name, "summary.json")):
-                continue
-            args = [hmadem, "run", os.path.join(ROOT, "examples", f"{example}-sma.toml"), "-o",
-                    os.path.join(out, name), "--force", "--threads", "1"]
-            for s in [f"mix.cutoff_mm={cutoff}"] + SETTLE + sets:
-                args += ["--set", s]
-            start = time.time()
-            r = subprocess.run(args, capture_output=True, text=True)
-            line = f"{name}: rc={r.returncode} wall={time.time() - start:.1f}s  {' '.join(args[1:])}"
-            print(line, flush=True)
-            log.write(line + "\n")
-            if r.returncode != 0:
-                print(r.stderr[-2000:], file=sys.stderr)
+    plan = os.path.join(out, f"{sweep}.plan.toml")
+    with open(plan, "w") as f:
+        f.write(study_plan(cutoff, runs))
+    folder = os.path.join(out, sweep)
+    hmadem.study(plan, folder, jobs=jobs, resume=os.path.isdir(folder))
 
 
 def delta(c):
@@ -105,7 +117,7 @@ def plot_vibratory(out):
         if not c:
             continue
         t = [x - c["time_s"][0] for x in c["time_s"]]
-        k = max(i for i, x in enumerate(t) if x <= 0.5 + 1e-6)
+        k = min(range(len(t)), key=lambda i: abs(t[i] - 0.5))  # the row nearest 0.5 s
         force.append(s)
         final.append(c["air_voids_pct"][k] - c["air_voids_pct"][0])
     axes[1].plot(force, final, "o-")
@@ -116,7 +128,7 @@ def plot_vibratory(out):
         if not c:
             continue
         t = [x - c["time_s"][0] for x in c["time_s"]]
-        n = [i for i, x in enumerate(t) if x <= 0.5 + 1e-6]
+        n = [i for i, x in enumerate(t) if x <= 0.5 + 0.01]
         axes[2].plot([t[i] for i in n], [delta(c)[i] for i in n], "o-", ms=3, label=f"{v} vpm")
     for v, name in ((1800, "v_f2_1800"), (5400, "v_f2_5400")):
         c = read_curve(out, name)
@@ -159,6 +171,55 @@ def plot_kneading(out):
     fig.savefig(os.path.join(out, "kneading_sweeps.png"), dpi=110)
 
 
+def read_summary(out, name):
+    sweep = "vibratory" if name.startswith("v_") else "kneading"
+    path = os.path.join(out, sweep, "specimens", f"{name}-1", "summary.json")
+    return hmadem.read_json(path) if os.path.isfile(path) else None
+
+
+def print_tables(out):
+    """The tables of vibratory.md and kneading.md, in markdown: per vibratory run the force, the
+    frequency, the head's height at the start and after 0.5 s of vibration, the change of air
+    voids, the mean head amplitude and the largest contact pressure over that 0.5 s; per kneading
+    run the passes, the mean plate height at the start and the end, the change of air voids after
+    2, 4 and 10 passes, the mean pressure of the rows and the plates' spread at the end."""
+    print("| run | F_vib (N) | f (Hz) | height start → 0.5 s (mm) | Δ air voids at 0.5 s (points) "
+          "| mean head amplitude (mm) | peak pressure (kPa) | head lift-off (mean, max) | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in VIBRATORY:
+        c, summary = read_curve(out, name), read_summary(out, name)
+        if not c or not summary:
+            continue
+        t = [x - c["time_s"][0] for x in c["time_s"]]
+        k = min(range(len(t)), key=lambda i: abs(t[i] - 0.5))  # the row nearest 0.5 s
+        n = list(range(k + 1))
+        v = summary["vibratory"]
+        amplitude = sum(c["head_amplitude_mm"][i] for i in n[1:]) / max(1, len(n) - 1)
+        lift = [c["lift_off_fraction"][i] for i in n]
+        print(f"| {name} | {v['vibration_force_N']:.0f} | {v['frequency_Hz']:g} | "
+              f"{c['height_mm'][0]:.2f} → {c['height_mm'][k]:.2f} | {delta(c)[k]:+.2f} | "
+              f"{amplitude:.2f} | {max(c['max_pressure_kPa'][i] for i in n):.0f} | "
+              f"{sum(lift[1:]) / max(1, len(lift) - 1):.2f}, {max(lift):.2f} | "
+              f"{summary['wall_seconds']:.0f} |")
+    print()
+    print("| run | passes | mean height start → end (mm) | Δ air voids at pass 2 / 4 / 10 / end (points) "
+          "| mean pressure of the rows (kPa) | plate spread at the end (mm) | wall (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for name in KNEADING:
+        c, summary = read_curve(out, name), read_summary(out, name)
+        if not c or not summary:
+            continue
+        by = {int(cycle): i for i, cycle in enumerate(c["cycle"])}
+        changes = " / ".join([f"{delta(c)[by[p]]:+.1f}" if p in by else "–" for p in (2, 4, 10)]
+                             + [f"{delta(c)[-1]:+.1f}"])
+        rows = c["pressure_kPa"][1:]
+        final = summary["final"]
+        print(f"| {name} | {final['cycle']} | {c['height_mm'][0]:.2f} → {c['height_mm'][-1]:.2f} | "
+              f"{changes} | {sum(rows) / max(1, len(rows)):.0f} | "
+              f"{final['height_max_mm'] - final['height_min_mm']:.1f} | "
+              f"{summary['wall_seconds']:.0f} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("hmadem")
@@ -166,20 +227,17 @@ def main():
     ap.add_argument("--plot-only", action="store_true")
     ap.add_argument("--cutoff-mm", default="9.5")
     ap.add_argument("--only", choices=["vib", "knead"])
-    ap.add_argument("--prefix", default="", help="run only the runs whose name starts so (a,b,...)")
+    ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
+    # The program hmadem.study runs (a path, or a name on PATH).
+    os.environ["HMADEM_BIN"] = shutil.which(a.hmadem) or os.path.abspath(a.hmadem)
     if not a.plot_only:
-        prefixes = tuple(a.prefix.split(",")) if a.prefix else ("",)
-
-        def pick(runs):
-            return {k: v for k, v in runs.items() if k.startswith(prefixes)}
-
-        if a.only != "knead":
-            run_all(a.hmadem, a.out, a.cutoff_mm, pick(VIBRATORY))
-        if a.only != "vib":
-            run_all(a.hmadem, a.out, a.cutoff_mm, pick(KNEADING))
+        for key, (sweep, runs) in SWEEPS.items():
+            if a.only in (None, key):
+                run_sweep(a.out, sweep, a.cutoff_mm, runs, a.jobs)
     plot_vibratory(a.out)
     plot_kneading(a.out)
+    print_tables(a.out)
 
 
 if __name__ == "__main__":
