@@ -65,9 +65,14 @@ KNEADING = {
 SWEEPS = {"vib": ("vibratory", VIBRATORY), "knead": ("kneading", KNEADING)}
 
 
-def read_curve(out, name):
+def specimen_file(out, name, file):
+    """A file of run `name`'s folder in its sweep's study (OUT/<sweep>/specimens/<name>-1)."""
     sweep = "vibratory" if name.startswith("v_") else "kneading"
-    path = os.path.join(out, sweep, "specimens", f"{name}-1", "curve.csv")
+    return os.path.join(out, sweep, "specimens", f"{name}-1", file)
+
+
+def read_curve(out, name):
+    path = specimen_file(out, name, "curve.csv")
     if not os.path.isfile(path):
         return None
     c = hmadem.read_csv(path)
@@ -171,25 +176,25 @@ def plot_kneading(out):
     fig.savefig(os.path.join(out, "kneading_sweeps.png"), dpi=110)
 
 
-def read_summary(out, name):
-    sweep = "vibratory" if name.startswith("v_") else "kneading"
-    path = os.path.join(out, sweep, "specimens", f"{name}-1", "summary.json")
-    return hmadem.read_json(path) if os.path.isfile(path) else None
+def finished(out, runs):
+    """(name, curve, summary.json) of each run of `runs` that has both."""
+    for name in runs:
+        c, path = read_curve(out, name), specimen_file(out, name, "summary.json")
+        if c and os.path.isfile(path):
+            yield name, c, hmadem.read_json(path)
 
 
 def print_tables(out):
     """The tables of vibratory.md and kneading.md, in markdown: per vibratory run the force, the
-    frequency, the head's height at the start and after 0.5 s of vibration, the change of air
-    voids, the mean head amplitude and the largest contact pressure over that 0.5 s; per kneading
-    run the passes, the mean plate height at the start and the end, the change of air voids after
-    2, 4 and 10 passes, the mean pressure of the rows and the plates' spread at the end."""
+    frequency, the head's height at the start and at the row nearest 0.5 s of vibration, the
+    change of air voids, the mean head amplitude, the largest contact pressure and the head's
+    lift-off fraction (mean, most) over the rows to it; per kneading run the passes, the mean
+    plate height at the start and the end, the change of air voids after 2, 4 and 10 passes and at
+    the end, the mean pressure of the rows and the plates' spread at the end."""
     print("| run | F_vib (N) | f (Hz) | height start → 0.5 s (mm) | Δ air voids at 0.5 s (points) "
           "| mean head amplitude (mm) | peak pressure (kPa) | head lift-off (mean, max) | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for name in VIBRATORY:
-        c, summary = read_curve(out, name), read_summary(out, name)
-        if not c or not summary:
-            continue
+    for name, c, summary in finished(out, VIBRATORY):
         t = [x - c["time_s"][0] for x in c["time_s"]]
         k = min(range(len(t)), key=lambda i: abs(t[i] - 0.5))  # the row nearest 0.5 s
         n = list(range(k + 1))
@@ -205,10 +210,7 @@ def print_tables(out):
     print("| run | passes | mean height start → end (mm) | Δ air voids at pass 2 / 4 / 10 / end (points) "
           "| mean pressure of the rows (kPa) | plate spread at the end (mm) | wall (s) |")
     print("|---|---|---|---|---|---|---|")
-    for name in KNEADING:
-        c, summary = read_curve(out, name), read_summary(out, name)
-        if not c or not summary:
-            continue
+    for name, c, summary in finished(out, KNEADING):
         by = {int(cycle): i for i, cycle in enumerate(c["cycle"])}
         changes = " / ".join([f"{delta(c)[by[p]]:+.1f}" if p in by else "–" for p in (2, 4, 10)]
                              + [f"{delta(c)[-1]:+.1f}"])
