@@ -70,6 +70,30 @@ try:
 except ImportError:
     check(False, "python3-vtk9 is installed (scripts/setup)")
 
+# At rest by height (settle.rest_height_change_mm): this settle's kinetic-energy criterion (1e-6)
+# is not reached within its 0.4 s; with the height rule it stops once the top has moved by less
+# than 0.5 mm over 0.04 s (two rows), earlier, at nearly the same height, and says why.
+full = summary
+r = run("run", scenario, "-o", "by-height", "--threads", "2", "--set", "scenario.seed=4", "--set",
+        "settle.rest_height_change_mm=0.5", "--set", "settle.rest_window_s=0.04")
+check(r.returncode == 0, f"the height rule's run exits 0 (got {r.returncode}: {r.stderr[-500:]})")
+by_rows, by_height = check_run_folder(check, "by-height")
+settle = by_height.get("settle", {})
+check(full.get("settle", {}).get("settled") is False and "at_rest_by" not in full.get("settle", {}),
+      f"without the rule the settle runs to its limit ({full.get('settle')})")
+check(settle.get("settled") is True and settle.get("at_rest_by") == "height",
+      f"with it the settle ends at rest by height ({settle})")
+check(settle.get("time_s", 1.0) < full["settle"]["time_s"] - 0.02,
+      f"and earlier ({settle.get('time_s')} s against {full['settle']['time_s']} s)")
+by_heights = [float(row["height_mm"]) for row in by_rows]
+check(len(by_heights) >= 3 and abs(by_heights[-1] - by_heights[-3]) < 0.5,
+      f"the top moved < 0.5 mm over the last two rows ({by_heights[-3:]})")
+check(abs(by_height["final"]["height_mm"] - full["final"]["height_mm"]) < 1.0,
+      f"within 1 mm of the full settle's height ({by_height['final']['height_mm']} against "
+      f"{full['final']['height_mm']})")
+with open("by-height/log.txt") as f:
+    check("by height: the top moved < 0.5 mm in 0.04 s" in f.read(), "log.txt says it")
+
 # Nothing is overwritten without --force.
 r = run("run", scenario, "-o", "out")
 check(r.returncode == 2 and "--force" in r.stderr, f"existing folder refused ({r.returncode}: {r.stderr})")
@@ -84,6 +108,12 @@ cases = [
     (SCENARIO.replace('protocol = "settle"', 'protocol = "setle"'), ["scenario.protocol", "settle"]),
     (SCENARIO.replace("[contact]", "[contact]\nrestitution = 1.5"), ["contact.restitution", "(0, 1]"]),
     (SCENARIO.replace("max_time_s = 0.4", "max_time_s = 0"), ["settle.max_time_s", "> 0"]),
+    (SCENARIO.replace("[settle]", "[settle]\nrest_height_change_mm = -1.0"),
+     ["settle.rest_height_change_mm", "[0, 100]"]),
+    (SCENARIO.replace("[settle]", "[settle]\nrest_window_s = 0.1"),
+     ["settle.rest_window_s", "settle.rest_height_change_mm > 0"]),
+    (SCENARIO.replace("[settle]", "[settle]\nrest_height_change_mm = 0.5\nrest_window_s = 0.4"),
+     ["settle.rest_window_s", "(0, 0.4)"]),
     # A film compacting into the air voids needs a platen to give it their share: the SGC only.
     (SCENARIO.replace("[contact]\nnormal_stiffness_N_per_m = 2.0e4",
                       '[contact]\nlaw = "burgers"\n[contact.film]\nthickness_um = 100.0\n'

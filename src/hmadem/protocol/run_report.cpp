@@ -45,10 +45,12 @@ std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores) {
 }
 
 nlohmann::json settleJson(const SettleResult& s) {
-  return {{"settled", s.settled},
-          {"time_s", s.time_s},
-          {"kinetic_energy_ratio", s.kineticEnergyRatio},
-          {"height_mm", units::toMm(s.height_m)}};
+  nlohmann::json json = {{"settled", s.settled},
+                         {"time_s", s.time_s},
+                         {"kinetic_energy_ratio", s.kineticEnergyRatio},
+                         {"height_mm", units::toMm(s.height_m)}};
+  if (s.byHeight) json["at_rest_by"] = "height";  // settle.rest_height_change_mm
+  return json;
 }
 
 nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& definition,

@@ -79,6 +79,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
                     {"time_s", result.time_s},
                     {"kinetic_energy_ratio", result.kineticEnergyRatio},
                     {"criterion", settleDefinition.kineticEnergyRatio}};
+  if (result.byHeight) json["settle"]["at_rest_by"] = "height";  // settle.rest_height_change_mm
   json["solid_fraction"] = 1.0 - voids / 100.0;
   json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;

@@ -24,6 +24,15 @@ SettleDefinition readSettle(io::ScenarioReader& reader) {
   d.snapshotInterval_s =
       reader.number("output.snapshot_interval_s", Range::nonNegative(), d.snapshotInterval_s);
   d.massScale = reader.number("settle.mass_scale", Range::closed(1.0, 1e4), d.massScale);
+  d.restHeightChange_mm =
+      reader.number("settle.rest_height_change_mm", Range::closed(0.0, 100.0), 0.0);
+  if (d.restHeightChange_mm > 0.0) {
+    d.restWindow_s =
+        reader.number("settle.rest_window_s", Range::open(0.0, d.maxTime_s), d.restWindow_s);
+  } else if (reader.has("settle.rest_window_s")) {
+    reader.fail("settle.rest_window_s", "a window for a height rule that is off",
+                "settle.rest_height_change_mm > 0 with it");
+  }
   return d;
 }
 
@@ -54,6 +63,7 @@ struct SettleClock {
   double eRef = 0.0;
   std::uint64_t recordEvery = 1, snapshotEvery = 0, startStep = 0;
   double startTime = 0.0, volume = 0.0;
+  double windowStart_s = 0.0, windowHeight_m = -1.0;  // the height rule's window (-1: none yet)
 };
 
 }  // namespace
@@ -125,6 +135,23 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
       result.settled = true;
       return "at_rest";
     }
+    if (definition.restHeightChange_mm > 0.0 && result.time_s >= definition.minTime_s) {
+      if (clock->windowHeight_m < 0.0) {
+        clock->windowStart_s = result.time_s;
+        clock->windowHeight_m = result.height_m;
+      } else if (result.time_s - clock->windowStart_s >=  // the window ends at its nearest row
+                 definition.restWindow_s -
+                     0.5 * static_cast<double>(clock->recordEvery) * sim.scene().dt) {
+        if (std::abs(result.height_m - clock->windowHeight_m) <
+            definition.restHeightChange_mm * units::mm) {
+          result.settled = true;
+          result.byHeight = true;
+          return "at_rest";
+        }
+        clock->windowStart_s = result.time_s;
+        clock->windowHeight_m = result.height_m;
+      }
+    }
     return "";
   };
   stage.progress = [=](const Scene& scene, double) {
@@ -132,8 +159,12 @@ Stage settleStage(const SettleDefinition& definition, const SpecimenFrame& frame
   };
   stage.end = [=, &result, &output](Simulation&, const std::string&) {
     if (result.settled) {
-      output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g})", result.time_s,
-                         result.kineticEnergyRatio);
+      output.log().print("settle: at rest after {:.4g} s (KE/E_ref = {:.3g}{})", result.time_s,
+                         result.kineticEnergyRatio,
+                         result.byHeight
+                             ? fmt::format("; by height: the top moved < {:g} mm in {:g} s",
+                                           definition.restHeightChange_mm, definition.restWindow_s)
+                             : std::string());
       return;
     }
     output.warn("not_settled", "settle.max_time_s",

@@ -4,6 +4,12 @@
 // particle by one mean diameter (a scale-free measure of "nothing moves any more"), after at
 // least `minTime_s`. A run that reaches `maxTime_s` first stops with a warning in log.txt.
 //
+// Optionally also at rest by height (`restHeightChange_mm` > 0): once the top of the packing has
+// moved by less than that over a window of `restWindow_s` (windows one after another from the
+// start, after `minTime_s`). A poured packing reaches its height long before its kinetic energy
+// has died away (the kneading example: within 0.1 mm from 0.5 s on, while its kinetic energy took
+// the rest of the 3 s limit: bench/RESULTS.md), and the compaction starts from that height.
+//
 // `massScale` S > 1 settles with S times heavier particles: inertia and weight both × S. The free
 // fall is unchanged (g stays g), the contacts are in effect S times softer against the weight
 // (overlaps S times larger), and the stable time step is √S times longer, so the pour costs √S
@@ -24,14 +30,17 @@ struct SettleDefinition {
   double minTime_s = 0.1;
   double kineticEnergyRatio = 1e-6;
   double recordInterval_s = 0.01;
-  double snapshotInterval_s = 0.0;  // 0: a snapshot at the start and at the end only
-  double massScale = 1.0;           // inertia and weight × S while settling (see above)
+  double snapshotInterval_s = 0.0;   // 0: a snapshot at the start and at the end only
+  double massScale = 1.0;            // inertia and weight × S while settling (see above)
+  double restHeightChange_mm = 0.0;  // 0: off (the kinetic-energy criterion only)
+  double restWindow_s = 0.1;
 };
 
 SettleDefinition readSettle(io::ScenarioReader& reader);
 
 struct SettleResult {
   bool settled = false;
+  bool byHeight = false;  // at rest by the height rule, not by the kinetic energy
   double time_s = 0.0;
   double kineticEnergyRatio = 0.0;  // KE / E_ref at the end
   double height_m = 0.0;
