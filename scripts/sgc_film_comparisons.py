@@ -23,6 +23,7 @@ import os
 
 import hmadem_module
 from compaction_curves import lab_mean, slope_per_decade
+from sweep_plan import sweep_plan
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, "examples/lab/sgc-tfhrc-20rap.toml")
@@ -78,25 +79,13 @@ CASES = {
 }
 
 
-def toml_value(value):
-    return f'"{value}"' if isinstance(value, str) else f"{value!r}"
-
-
 def study_plan(names):
-    """The study plan of the cases `names`: each case a [[run]] row with its level of `case`
-    (its --set changes but the seed) and of `packing` (its scenario.seed, default 1)."""
-    lines = ["[study]", f'base = "{SCENARIO}"', "replicates = 1", 'seeds = "replicate"',
-             'take = "end"', "set = [" + ", ".join(f'"{k}={v}"' for k, v in CALIBRATED.items()) + "]",
-             "", "[factors.case]"]
-    for code, name in enumerate(names):
-        sets = ", ".join(f'"{k}={v}"' for k, v in CASES[name].items() if k != "scenario.seed")
-        lines.append(f'levels."{name}" = {{ code = {code}, set = [{sets}] }}')
-    lines += ["", "[factors.packing]", 'key = "scenario.seed"', ""]
-    for name in names:
-        packing = CASES[name].get("scenario.seed", 1)
-        lines += ["[[run]]", f"id = {toml_value(name)}", f"case = {toml_value(name)}",
-                  f"packing = {packing}", ""]
-    return "\n".join(lines)
+    """The study plan of the cases `names`: each case a level of `case` (its --set changes but
+    the seed) and of `packing` (its scenario.seed, default 1)."""
+    cases = {n: ([f"{k}={v}" for k, v in CASES[n].items() if k != "scenario.seed"], None)
+             for n in names}
+    packing = {n: CASES[n].get("scenario.seed", 1) for n in names}
+    return sweep_plan(SCENARIO, [f"{k}={v}" for k, v in CALIBRATED.items()], cases, "case", packing)
 
 
 def gmm_by_gyration(curve):

@@ -28,6 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import hmadem_module  # noqa: E402
+from sweep_plan import sweep_plan  # noqa: E402
 
 hmadem = hmadem_module.load()
 
@@ -80,19 +81,12 @@ def read_curve(out, name):
 
 
 def study_plan(cutoff, runs):
-    """The study plan of a sweep: one [[run]] row per run, each the level of the factor `run`
-    that starts from its example with its overrides."""
-    quoted = lambda sets: ", ".join(f'"{x}"' for x in sets)  # noqa: E731
-    lines = ["[study]", f'base = "{os.path.join(ROOT, "examples", "vibratory-sma.toml")}"',
-             "replicates = 1", "seed = 1", 'seeds = "replicate"', 'take = "end"',
-             f"set = [{quoted([f'mix.cutoff_mm={cutoff}'] + SETTLE)}]", "", "[factors.run]"]
-    for code, (name, (example, sets)) in enumerate(runs.items()):
-        base = os.path.join(ROOT, "examples", f"{example}-sma.toml")
-        lines.append(f'levels.{name} = {{ code = {code}, set = [{quoted(sets)}], base = "{base}" }}')
-    lines.append("")
-    for name in runs:
-        lines += ["[[run]]", f'id = "{name}"', f'run = "{name}"', ""]
-    return "\n".join(lines)
+    """The study plan of a sweep: one row per run, each the level of the factor `run` that starts
+    from its example with its overrides."""
+    cases = {name: (sets, os.path.join(ROOT, "examples", f"{example}-sma.toml"))
+             for name, (example, sets) in runs.items()}
+    return sweep_plan(os.path.join(ROOT, "examples", "vibratory-sma.toml"),
+                      [f"mix.cutoff_mm={cutoff}"] + SETTLE, cases, "run")
 
 
 def run_sweep(out, sweep, cutoff, runs, jobs):

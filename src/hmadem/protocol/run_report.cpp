@@ -44,12 +44,16 @@ std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores) {
       pores->floorAirVoids_pct, pores->bulkModulus_GPa);
 }
 
-nlohmann::json settleJson(const SettleResult& s) {
-  nlohmann::json json = {{"settled", s.settled},
-                         {"time_s", s.time_s},
-                         {"kinetic_energy_ratio", s.kineticEnergyRatio},
-                         {"height_mm", units::toMm(s.height_m)}};
+nlohmann::json settleOutcomeJson(const SettleResult& s) {
+  nlohmann::json json = {
+      {"settled", s.settled}, {"time_s", s.time_s}, {"kinetic_energy_ratio", s.kineticEnergyRatio}};
   if (s.byHeight) json["at_rest_by"] = "height";  // settle.rest_height_change_mm
+  return json;
+}
+
+nlohmann::json settleJson(const SettleResult& s) {
+  nlohmann::json json = settleOutcomeJson(s);
+  json["height_mm"] = units::toMm(s.height_m);
   return json;
 }
 

@@ -28,7 +28,11 @@ nlohmann::json masticPoresJson(const std::optional<mix::MasticPores>& pores, dou
 // The same for log.txt: one phrase.
 std::string masticPoresLogPhrase(const std::optional<mix::MasticPores>& pores);
 
-// The settle stage's part of summary.json.
+// How the settle ended: settled, time_s, kinetic_energy_ratio and, when the height rule ended it,
+// at_rest_by = "height". A settle-only run adds its criterion to it, a compaction (settleJson)
+// the settled height.
+nlohmann::json settleOutcomeJson(const SettleResult& settled);
+// The settle stage's part of a compaction's summary.json.
 nlohmann::json settleJson(const SettleResult& settled);
 
 // How a compaction run (sgc, vibratory, kneading) ended: its last curve row.

@@ -75,11 +75,8 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   json["simulated_time_s"] = scene.time;
   json["threads"] = omp_get_max_threads();
   json["seed"] = definition.seed;
-  json["settle"] = {{"settled", result.settled},
-                    {"time_s", result.time_s},
-                    {"kinetic_energy_ratio", result.kineticEnergyRatio},
-                    {"criterion", settleDefinition.kineticEnergyRatio}};
-  if (result.byHeight) json["settle"]["at_rest_by"] = "height";  // settle.rest_height_change_mm
+  json["settle"] = settleOutcomeJson(result);
+  json["settle"]["criterion"] = settleDefinition.kineticEnergyRatio;
   json["solid_fraction"] = 1.0 - voids / 100.0;
   json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
