@@ -17,19 +17,19 @@
 #include "hmadem/core/error.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/io/summary_json.hpp"
-#include "hmadem/protocol/contact_verification.hpp"
+#include "hmadem/verification/contact_verification.hpp"
 
 namespace hmadem::app {
 namespace {
 
 struct VerifyContactOptions {
   std::string test;
-  protocol::ContactVerificationRequest request;
+  verification::ContactVerificationRequest request;
   std::string outputDir;
   bool overwrite = false;
 };
 
-void writeCsv(const std::string& path, const protocol::ContactVerificationResult& r) {
+void writeCsv(const std::string& path, const verification::ContactVerificationResult& r) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "time_s,simulated,analytic\n";
@@ -39,13 +39,13 @@ void writeCsv(const std::string& path, const protocol::ContactVerificationResult
 }
 
 ExitCode run(VerifyContactOptions& o) {
-  static const std::map<std::string, protocol::VerificationTest> tests = {
-      {"relaxation", protocol::VerificationTest::Relaxation},
-      {"creep", protocol::VerificationTest::Creep},
-      {"sinusoid", protocol::VerificationTest::Sinusoid}};
+  static const std::map<std::string, verification::VerificationTest> tests = {
+      {"relaxation", verification::VerificationTest::Relaxation},
+      {"creep", verification::VerificationTest::Creep},
+      {"sinusoid", verification::VerificationTest::Sinusoid}};
   o.request.test = tests.at(o.test);  // CLI11 has checked the name
   // Everything is checked before the run.
-  const protocol::ContactVerificationSettings s = protocol::resolve(o.request);
+  const verification::ContactVerificationSettings s = verification::resolve(o.request);
   const std::filesystem::path dir(o.outputDir);
   for (const char* name : {"verify.csv", "summary.json"}) {
     if (std::filesystem::exists(dir / name) && !o.overwrite)
@@ -55,19 +55,19 @@ ExitCode run(VerifyContactOptions& o) {
   std::filesystem::create_directories(dir);
 
   const auto start = std::chrono::steady_clock::now();
-  const protocol::ContactVerificationResult r = protocol::runContactVerification(s);
+  const verification::ContactVerificationResult r = verification::runContactVerification(s);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   writeCsv((dir / "verify.csv").string(), r);
   nlohmann::json j;
   j["protocol"] = "verify-contact";
-  j["test"] = protocol::testName(s.test);
+  j["test"] = verification::testName(s.test);
   j["particles"] = 2;
   j["steps"] = r.steps;
   j["wall_seconds"] = seconds;
   j["max_relative_error"] = r.maxRelativeError;
-  j["simulated"] = s.test == protocol::VerificationTest::Relaxation ? "force_N" : "overlap_m";
+  j["simulated"] = s.test == verification::VerificationTest::Relaxation ? "force_N" : "overlap_m";
   j["Km_N_per_m"] = s.contact.maxwellStiffness;
   j["Cm_N_s_per_m"] = s.contact.maxwellViscosity;
   j["Kk_N_per_m"] = s.contact.kelvinStiffness;
@@ -83,17 +83,17 @@ ExitCode run(VerifyContactOptions& o) {
     j["squeezable_film_m"] = s.allowance_m();
     j["core_stiffness_N_per_m"] = s.coreStiffness_N_per_m;
     j["simulated"] =
-        s.test == protocol::VerificationTest::Relaxation ? "force_N" : "film_compression_m";
+        s.test == verification::VerificationTest::Relaxation ? "force_N" : "film_compression_m";
     j["analytic_kind"] = s.analyticIsBound ? "bound" : "closed_form";
   }
   switch (s.test) {
-    case protocol::VerificationTest::Relaxation:
+    case verification::VerificationTest::Relaxation:
       j["overlap_m"] = s.overlap_m;
       break;
-    case protocol::VerificationTest::Creep:
+    case verification::VerificationTest::Creep:
       j["force_N"] = s.force_N;
       break;
-    case protocol::VerificationTest::Sinusoid:
+    case verification::VerificationTest::Sinusoid:
       j["amplitude_N"] = s.amplitude_N;
       j["frequency_Hz"] = s.frequency_Hz;
       j["preload_N"] = s.preload_N;
@@ -107,8 +107,8 @@ ExitCode run(VerifyContactOptions& o) {
   io::writeJsonFile((dir / "summary.json").string(), j);
 
   fmt::print("verify-contact {}: {} steps of {:.3g} s, max relative error {:.3e}\n",
-             protocol::testName(s.test), r.steps, s.dt_s, r.maxRelativeError);
-  if (s.test == protocol::VerificationTest::Sinusoid) {
+             verification::testName(s.test), r.steps, s.dt_s, r.maxRelativeError);
+  if (s.test == verification::VerificationTest::Sinusoid) {
     fmt::print("  |E*| {:.6g} N/m (analytic {:.6g}), phase {:.4f}° (analytic {:.4f}°)\n",
                r.stiffnessSimulated_N_per_m, r.stiffnessAnalytic_N_per_m, r.phaseSimulated_deg,
                r.phaseAnalytic_deg);

@@ -24,8 +24,8 @@
 #include "hmadem/geometry/wall_factory.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/motion/time_step.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace {
 
@@ -56,9 +56,9 @@ local_damping = 0.3
 )",
                                            n);
   io::ScenarioReader reader = io::ScenarioReader::fromString(scenario, "dense-cylinder");
-  const protocol::SceneDefinition definition = protocol::readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   reader.finish();
-  Simulation sim(protocol::buildScene(definition));
+  Simulation sim(specimen::buildScene(definition));
   const double radius = 0.075;
   if (!cacheFile.empty() && bench::loadPacking(sim, cacheFile, radius)) {
     sim.run(500);  // the contacts' history, which the file does not keep

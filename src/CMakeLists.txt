@@ -48,8 +48,14 @@ hmadem_library(control USES engine mix)
 # Files: CSV/JSON/VTK writers, progress, the run folder (RunOutput records a
 # Simulation).
 hmadem_library(io USES engine rheology mix analysis input DEPENDS nlohmann_json::nlohmann_json)
-# Protocols tie the engine, the drivers, the files and the mix together.
-hmadem_library(protocol USES control engine io mix analysis rheology)
+# The virtual specimen's scene from a scenario: mold, particles (sizes from the mix, shapes,
+# placement), contact laws with the mastic film, engine settings.
+hmadem_library(specimen USES contact engine geometry io mix motion neighbor)
+# Protocols tie the engine, the drivers, the files, the mix and the specimen's scene together.
+hmadem_library(protocol USES specimen control engine io mix analysis)
+# The two-particle verification of the Burgers and coated-stone laws through the engine's step
+# against their closed forms (`hmadem verify-contact`).
+hmadem_library(verification USES engine contact rheology)
 # Studies run the hmadem program per specimen and gather the run folders.
 hmadem_library(study USES io analysis)
 # Reports: one HTML page of a run, study, voids or fit folder (`hmadem report`), from the files.

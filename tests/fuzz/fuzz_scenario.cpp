@@ -9,10 +9,10 @@
 #include "fuzz_support.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/protocol/kneading_definition.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"
 #include "hmadem/protocol/vibratory_definition.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hmadem;
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string protocol =
         reader.choice("scenario.protocol", {"settle", "sgc", "vibratory", "kneading"});
     reader.text("scenario.title", "");
-    const protocol::SceneDefinition scene = protocol::readSceneDefinition(reader);
+    const specimen::SceneDefinition scene = specimen::readSceneDefinition(reader);
     protocol::readSettle(reader);
     if (protocol == "sgc") {
       const protocol::SgcDefinition sgc = protocol::readSgc(reader, scene);

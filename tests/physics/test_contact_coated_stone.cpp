@@ -1,7 +1,7 @@
 // The coated-stone contact (issue 13): the Burgers mastic through a film of finite thickness and a
 // stone-on-stone contact beside it. No work created in a load–unload cycle, the elastic core, bad
 // parameters, and a column of stones under a constant load that stops shortening. The closed
-// forms through two particles: test_protocol_coated_stone_verification.cpp.
+// forms through two particles: test_verification_coated_stone.cpp.
 
 #include <gtest/gtest.h>
 

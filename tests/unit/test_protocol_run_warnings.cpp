@@ -133,7 +133,7 @@ TEST(RunEstimate, PlanAndEstimateText) {
 }
 
 TEST(SgcDefinition, GyrationOrderNamesThePairAndTheKeyGivenWithSet) {
-  SceneDefinition scene;
+  specimen::SceneDefinition scene;
   scene.mold.diameter_mm = 100.0;
   scene.particles.diameterMax_mm = 10.0;
   const char* file = "[sgc]\nn_des = 2\nn_max = 5\n";

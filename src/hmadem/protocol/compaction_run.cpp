@@ -15,17 +15,17 @@ namespace {
 // (the run, the contact's film).
 struct CompactionOutputs {
   CompactionOutputs(const RunOptions& options, const CompactionProtocol& protocol,
-                    const SceneDefinition& definition)
+                    const specimen::SceneDefinition& definition)
       : output(options.outputDir, options.force, protocol.curveColumns, nullptr, options.resume),
         settle((std::filesystem::path(options.outputDir) / "settle").string(), options.force, {},
                output.sharedWarnings(), options.resume) {
     output.log().print("hmadem run {} (protocol {}, seed {}, {})", options.scenarioFile,
                        protocol.name, definition.seed, threadCount(omp_get_max_threads()));
-    output.log().print("{}", filmLogLine(definition.film));
+    output.log().print("{}", specimen::filmLogLine(definition.film));
   }
   // Both folders check densities against the run's eq. 4-1 ratios; the mix reader's notes go to
   // the console and log.txt.
-  void useMix(const SceneDefinition& definition) {
+  void useMix(const specimen::SceneDefinition& definition) {
     protocol::useMix(output, definition);
     settle.setDensityCheck(definition.mix.ratios.fine_to_coarse,
                            definition.mix.ratios.binder_to_coarse, overlapKey(definition),
@@ -47,33 +47,36 @@ struct CompactionOutputs {
 // The particles with the compaction's s_p (the scene's own get them when the stage begins).
 Particles sizeScaled(const Scene& scene, const SizeDensityScaling& size) {
   Particles particles = scene.particles;
-  applySizeDensityScaling(particles, stepLaws(scene), size);
+  applySizeDensityScaling(particles, specimen::stepLaws(scene), size);
   return particles;
 }
 
 // The compaction's inertia and step: S, and the s_p of [engine] size_density_scaling if on.
-StepScaling compactionScaling(const Scene& scene, const EngineSettings& engine, double massScale) {
+StepScaling compactionScaling(const Scene& scene, const specimen::EngineSettings& engine,
+                              double massScale) {
   if (!engine.sizeScaling.enabled)
-    return {massScale, 1.0, timeStepAt(scene, engine, massScale), SizeDensityScaling{}};
+    return {massScale, 1.0, specimen::timeStepAt(scene, engine, massScale), SizeDensityScaling{}};
   const Particles scaled = sizeScaled(scene, engine.sizeScaling);
-  return {massScale, 1.0, chooseTimeStep(engine.timeStep, scaled, stepLaws(scene), massScale),
+  return {massScale, 1.0,
+          chooseTimeStep(engine.timeStep, scaled, specimen::stepLaws(scene), massScale),
           engine.sizeScaling};
 }
 
 // log.txt's line and summary.json's `size_density_scaling` (only when it is on).
-nlohmann::json sizeScalingJson(const Scene& scene, const EngineSettings& engine,
+nlohmann::json sizeScalingJson(const Scene& scene, const specimen::EngineSettings& engine,
                                const StepScaling& compaction) {
   const Particles scaled = sizeScaled(scene, compaction.size);
   const SizeScalingReport r = sizeScalingReport(scaled, compaction.size.cap);
-  return {{"enabled", true},
-          {"cap", compaction.size.cap},
-          {"min_factor", r.minFactor},
-          {"max_factor", r.maxFactor},
-          {"mean_factor", r.meanFactor},
-          {"capped_share", r.capped},
-          {"diameter_ratio", sizeScaledDiameterRatio(scaled)},
-          {"time_step_s", compaction.dt},
-          {"time_step_without_s", timeStepAt(scene, engine, compaction.inertialMassScale)}};
+  return {
+      {"enabled", true},
+      {"cap", compaction.size.cap},
+      {"min_factor", r.minFactor},
+      {"max_factor", r.maxFactor},
+      {"mean_factor", r.meanFactor},
+      {"capped_share", r.capped},
+      {"diameter_ratio", sizeScaledDiameterRatio(scaled)},
+      {"time_step_s", compaction.dt},
+      {"time_step_without_s", specimen::timeStepAt(scene, engine, compaction.inertialMassScale)}};
 }
 
 std::string sizeScalingLine(const nlohmann::json& j) {
@@ -94,13 +97,13 @@ nlohmann::json startJson(const StagesOutcome& outcome) {
           {"air_voids_pct", outcome.rows.front().air_voids_pct}};
 }
 
-int runCompaction(SceneDefinition definition, const SettleDefinition& settleDefinition,
+int runCompaction(specimen::SceneDefinition definition, const SettleDefinition& settleDefinition,
                   const RunOptions& options, const CompactionProtocol& protocol) {
   definition.engine.inertialMassScale = 1.0;  // the settle stage scales on its own
   CompactionOutputs outputs(options, protocol, definition);
   io::RunOutput& output = outputs.output;
   output.log().print("{}", protocol.description);
-  Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  Simulation sim(specimen::buildScene(definition), specimen::neighbourSettings(definition.engine));
   outputs.useMix(definition);
   // The compaction's step: the particles and laws do not change while they settle.
   const StepScaling compaction =

@@ -11,9 +11,9 @@
 
 #include "hmadem/io/run_estimate.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/stage.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -38,7 +38,7 @@ nlohmann::json startJson(const StagesOutcome& outcome);
 
 // Runs the compaction protocol on the scenario (the settle stage at its own [settle] mass scale,
 // the stages after it at protocol.massScale); returns the exit code.
-int runCompaction(SceneDefinition definition, const SettleDefinition& settle,
+int runCompaction(specimen::SceneDefinition definition, const SettleDefinition& settle,
                   const RunOptions& options, const CompactionProtocol& protocol);
 
 }  // namespace hmadem::protocol

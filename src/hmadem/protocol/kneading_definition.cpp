@@ -16,12 +16,14 @@ double KneadingDefinition::plateArea_m2() const {
   return plateWidth_mm * units::mm * widthOfBox_mm * units::mm;
 }
 
-KneadingDefinition readKneading(io::ScenarioReader& reader, const SceneDefinition& scene) {
+KneadingDefinition readKneading(io::ScenarioReader& reader,
+                                const specimen::SceneDefinition& scene) {
   KneadingDefinition d;
-  requireFilmOutflow(reader, scene.film,
-                     "the kneading plate does not hand the film the pores' air share (only the "
-                     "SGC platen does)");
-  if (scene.mold.shape != MoldShape::Box) {
+  specimen::requireFilmOutflow(
+      reader, scene.film,
+      "the kneading plate does not hand the film the pores' air share (only the "
+      "SGC platen does)");
+  if (scene.mold.shape != specimen::MoldShape::Box) {
     throw InputError(
         reader.context("mold.shape", "box"),
         "the APA kneading compactor needs a box mold (305 mm long, 50/100/200 mm wide)");

@@ -6,7 +6,7 @@
 
 #include "hmadem/control/apa_wheel.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -42,6 +42,6 @@ struct KneadingDefinition {
 };
 
 // Reads [kneading]; the mold must be a box. The wheel load must not exceed the APA's 1178 N.
-KneadingDefinition readKneading(io::ScenarioReader& reader, const SceneDefinition& scene);
+KneadingDefinition readKneading(io::ScenarioReader& reader, const specimen::SceneDefinition& scene);
 
 }  // namespace hmadem::protocol

@@ -215,7 +215,7 @@ std::vector<Stage> kneadingStages(const KneadingDefinition& kneading, const Spec
 // `hmadem run` for protocol "kneading": the compaction runner with these stages in a box mold,
 // and summary.json's kneading keys: the wheel settings and the plates' spread at the end.
 int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
-  const SceneDefinition definition = readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   const SettleDefinition settle = readSettle(reader);
   const KneadingDefinition kneading = readKneading(reader, definition);
   reader.finish();  // every key checked before any work starts

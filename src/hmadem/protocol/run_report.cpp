@@ -15,11 +15,11 @@
 
 namespace hmadem::protocol {
 
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+nlohmann::json specimenJson(const specimen::MoldDefinition& mold, double height_mm,
                             const mix::VolumeRatios& ratios) {
   io::SpecimenRecord s;
-  s.shape = mold.shape == MoldShape::Cylinder ? analysis::SpecimenShape::cylinder
-                                              : analysis::SpecimenShape::box;
+  s.shape = mold.shape == specimen::MoldShape::Cylinder ? analysis::SpecimenShape::cylinder
+                                                        : analysis::SpecimenShape::box;
   s.diameter_mm = mold.diameter_mm;
   s.length_mm = mold.length_mm;
   s.width_mm = mold.width_mm;
@@ -57,7 +57,7 @@ nlohmann::json settleJson(const SettleResult& s) {
   return json;
 }
 
-nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& definition,
+nlohmann::json compactionSummary(const Simulation& sim, const specimen::SceneDefinition& definition,
                                  const CompactionEnd& end, const SettleResult& settled,
                                  std::chrono::steady_clock::time_point start,
                                  const nlohmann::json& extra) {
@@ -83,7 +83,7 @@ nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& d
   json["specimen"] = specimenJson(definition.mold, end.height_mm, definition.mix.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
-  json["film"] = filmJson(definition.film);
+  json["film"] = specimen::filmJson(definition.film);
   const ContactOverlaps overlaps = contactOverlaps(sim);
   json["overlap"] = {{"pair_contacts", overlaps.contacts},
                      {"mean_pct_of_radii_sum", overlaps.meanOverlap_pct},
@@ -96,7 +96,7 @@ std::string threadCount(int threads) {
   return fmt::format("{} thread{}", threads, threads == 1 ? "" : "s");
 }
 
-std::string overlapKey(const SceneDefinition& definition) {
+std::string overlapKey(const specimen::SceneDefinition& definition) {
   if (std::holds_alternative<LinearLaw>(definition.particleLaw))
     return "contact.normal_stiffness_N_per_m";
   if (std::holds_alternative<CoatedStoneLaw>(definition.particleLaw))
@@ -139,11 +139,11 @@ int finishRun(io::RunOutput& output, nlohmann::json& summary, const RunOptions& 
   return code;
 }
 
-double densityAllowance_pct(const SceneDefinition& definition) {
+double densityAllowance_pct(const specimen::SceneDefinition& definition) {
   return definition.mix.pores ? mix::masticCompressionAllowance_pct(*definition.mix.pores) : 0.0;
 }
 
-void useMix(io::RunOutput& output, const SceneDefinition& definition) {
+void useMix(io::RunOutput& output, const specimen::SceneDefinition& definition) {
   output.setDensityCheck(definition.mix.ratios.fine_to_coarse,
                          definition.mix.ratios.binder_to_coarse, overlapKey(definition),
                          densityAllowance_pct(definition));

@@ -11,15 +11,15 @@
 #include "hmadem/io/run_estimate.hpp"
 #include "hmadem/io/run_output.hpp"
 #include "hmadem/protocol/run_scenario.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
 // The `specimen` object that `hmadem voids RUN_DIR` reads: mold shape and size, bottom, height,
 // and the eq. 4-1 ratios.
-nlohmann::json specimenJson(const MoldDefinition& mold, double height_mm,
+nlohmann::json specimenJson(const specimen::MoldDefinition& mold, double height_mm,
                             const mix::VolumeRatios& ratios);
 
 // summary.json's `mastic_pores`: whether the mastic's volume limit acted on the platen
@@ -48,24 +48,24 @@ struct CompactionEnd {
 // The summary.json keys every compaction run writes: the contract (io::RunSummary), status ("done"
 // unless `extra` says otherwise, e.g. "unstable"), stop_reason, final pressure, settle, time step,
 // simulated time, threads, seed, inertial mass scale, specimen, mix file, neighbour builds.
-nlohmann::json compactionSummary(const Simulation& sim, const SceneDefinition& definition,
+nlohmann::json compactionSummary(const Simulation& sim, const specimen::SceneDefinition& definition,
                                  const CompactionEnd& end, const SettleResult& settled,
                                  std::chrono::steady_clock::time_point start,
                                  const nlohmann::json& extra);
 
 // Air voids below 0 that the mastic's compression allows (points; 0 without the pore pressure).
-double densityAllowance_pct(const SceneDefinition& definition);
+double densityAllowance_pct(const specimen::SceneDefinition& definition);
 
 // The mix reader's notes (what it assumed, mix::Mix::notes) to log.txt and the console, and the
 // density check against the run's eq. 4-1 ratios.
-void useMix(io::RunOutput& output, const SceneDefinition& definition);
+void useMix(io::RunOutput& output, const specimen::SceneDefinition& definition);
 
 // "1 thread", "2 threads".
 std::string threadCount(int threads);
 
 // The contact-law keys that limit how far particles sink into each other (named by the
 // impossible-density warning).
-std::string overlapKey(const SceneDefinition& definition);
+std::string overlapKey(const specimen::SceneDefinition& definition);
 
 // The plan of a run told before it starts: the settle stage (at most settle.max_time_s at the
 // settle time step of `sim`), then `compaction` (none when its steps are 0).

@@ -15,10 +15,10 @@
 #include "hmadem/io/summary_json.hpp"
 #include "hmadem/protocol/kneading_protocol.hpp"
 #include "hmadem/protocol/run_report.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_protocol.hpp"
 #include "hmadem/protocol/vibratory_protocol.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 namespace {
@@ -31,7 +31,7 @@ std::string readText(const std::string& path) {
 }
 
 int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
-  const SceneDefinition definition = readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   const SettleDefinition settleDefinition = readSettle(reader);
   if (definition.engine.sizeScaling.enabled) {  // the settle's own scale is [settle] mass_scale
     throw InputError(reader.context("engine.size_density_scaling",
@@ -39,16 +39,17 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
                                     "stages of sgc, vibratory and kneading)"),
                      "size-dependent density scaling does not apply to a settle-only run");
   }
-  requireFilmOutflow(reader, definition.film,
-                     "a settle has no platen to hand the film the pores' air share (only the SGC's "
-                     "gyrations do)");
+  specimen::requireFilmOutflow(
+      reader, definition.film,
+      "a settle has no platen to hand the film the pores' air share (only the SGC's "
+      "gyrations do)");
   reader.finish();  // every key checked before any work starts
 
   io::RunOutput output(options.outputDir, options.force, {}, nullptr, options.resume);
   output.log().print("hmadem run {} (protocol settle, seed {}, {})", options.scenarioFile,
                      definition.seed, threadCount(omp_get_max_threads()));
-  output.log().print("{}", filmLogLine(definition.film));
-  Simulation sim(buildScene(definition), neighbourSettings(definition.engine));
+  output.log().print("{}", specimen::filmLogLine(definition.film));
+  Simulation sim(specimen::buildScene(definition), specimen::neighbourSettings(definition.engine));
   useMix(output, definition);
   output.announcePlan(runPlan(sim, settleDefinition, {}));
   const SpecimenFrame frame = specimenFrame(definition);
@@ -81,7 +82,7 @@ int runSettle(io::ScenarioReader& reader, const RunOptions& options) {
   json["specimen"] = specimenJson(definition.mold, units::toMm(result.height_m), frame.ratios);
   if (!definition.mix.mixFile.empty()) json["mix_file"] = definition.mix.mixFile;
   json["neighbour_builds"] = sim.neighborGrid().builds();
-  json["film"] = filmJson(definition.film);
+  json["film"] = specimen::filmJson(definition.film);
   output.log().print("done: {} steps in {:.3g} s, height {:.2f} mm, solid fraction {:.4f}",
                      summary.steps, summary.wall_seconds, units::toMm(result.height_m),
                      1.0 - voids / 100.0);

@@ -1,9 +1,9 @@
 #include "hmadem/protocol/scenario_check.hpp"
 
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/settle_stage.hpp"
 #include "hmadem/protocol/sgc_definition.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -13,7 +13,7 @@ SgcCounts checkSgcScenario(const std::string& scenarioFile,
   // The same reads, in the same order, as runScenario and runSgc before their work starts.
   reader.choice("scenario.protocol", {"sgc"});
   reader.text("scenario.title", "");
-  const SceneDefinition scene = readSceneDefinition(reader);
+  const specimen::SceneDefinition scene = specimen::readSceneDefinition(reader);
   readSettle(reader);
   const SgcDefinition sgc = readSgc(reader, scene);
   reader.finish();

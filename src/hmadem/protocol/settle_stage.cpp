@@ -36,7 +36,7 @@ SettleDefinition readSettle(io::ScenarioReader& reader) {
   return d;
 }
 
-SpecimenFrame specimenFrame(const SceneDefinition& definition) {
+SpecimenFrame specimenFrame(const specimen::SceneDefinition& definition) {
   SpecimenFrame frame;
   frame.area_m2 = definition.mold.crossSection_m2();
   frame.bottomWall = 0;

@@ -19,9 +19,9 @@
 // gravity, mass scale and time step when it ends.
 
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
 #include "hmadem/protocol/specimen_state.hpp"
 #include "hmadem/protocol/stage.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -54,7 +54,7 @@ struct SpecimenFrame {
 };
 
 // The eq. 4-1 frame of the specimen in the scenario's mold: cross-section, bottom wall 0, ratios.
-SpecimenFrame specimenFrame(const SceneDefinition& definition);
+SpecimenFrame specimenFrame(const specimen::SceneDefinition& definition);
 
 // The settle stage: a row every record interval (cycle 0), snapshots at the start and every
 // snapshot interval between rows; it ends at rest or at the time limit, filling `result`.

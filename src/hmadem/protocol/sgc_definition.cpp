@@ -13,7 +13,7 @@ namespace hmadem::protocol {
 using io::IntRange;
 using io::Range;
 
-SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) {
+SgcDefinition readSgc(io::ScenarioReader& reader, const specimen::SceneDefinition& scene) {
   SgcDefinition d;
   auto& g = d.gyration;
   // 0° is static compression without gyration; 5° and more is no gyratory compactor.
@@ -38,10 +38,11 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   // The mastic's volume limit (its coarse volume is the specimen's, set when the stages start).
   if (scene.mix.pores) s.pores.pores = *scene.mix.pores;
   d.filmOutflow = scene.film.slipCompactionAirExponent > 0.0;
-  requireFilmOutflow(reader, scene.film,
-                     scene.mix.pores ? ""
-                                     : "the film's outflow into the air voids needs the mastic's "
-                                       "pores: a [mix] file with pore_pressure = true");
+  specimen::requireFilmOutflow(reader, scene.film,
+                               scene.mix.pores
+                                   ? ""
+                                   : "the film's outflow into the air voids needs the mastic's "
+                                     "pores: a [mix] file with pore_pressure = true");
   d.explicitStrainRate = reader.has("sgc.servo_max_strain_rate_1_s");
   s.maxStrainRate_1_s =
       reader.number("sgc.servo_max_strain_rate_1_s", Range::nonNegative(), s.maxStrainRate_1_s);
@@ -79,7 +80,7 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
   // The mold must hold the largest particle (also checked by the particle readers) and, for the
   // document's variant, the tilted plate must stay inside the mold's height.
   const double largest_mm = scene.particles.diameterMax_mm;
-  const double inner_mm = scene.mold.shape == MoldShape::Cylinder
+  const double inner_mm = scene.mold.shape == specimen::MoldShape::Cylinder
                               ? scene.mold.diameter_mm
                               : std::min(scene.mold.length_mm, scene.mold.width_mm);
   if (largest_mm >= inner_mm) {
@@ -87,7 +88,7 @@ SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene) 
                                                             std::to_string(largest_mm) + " mm)"),
                      "the mold is smaller than the largest particle");
   }
-  if (scene.mold.shape != MoldShape::Cylinder) {
+  if (scene.mold.shape != specimen::MoldShape::Cylinder) {
     throw InputError(reader.context("mold.shape", "cylinder"),
                      "the gyratory compactor needs a cylinder mold");
   }
@@ -102,7 +103,7 @@ double designShearRate(const control::GyratoryMotionParameters& gyration) {
   return 2.0 * kPi * f * std::tan(angle_deg * units::deg) + 0.01 * f;
 }
 
-double meanDiameter(const ParticleDefinition& particles) {
+double meanDiameter(const specimen::ParticleDefinition& particles) {
   if (particles.diameters_m.empty()) {
     return 0.5 * (particles.diameterMin_mm + particles.diameterMax_mm) * units::mm;
   }
@@ -111,14 +112,14 @@ double meanDiameter(const ParticleDefinition& particles) {
   return sum / static_cast<double>(particles.diameters_m.size());
 }
 
-double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
+double quasiStaticStrainRate(const SgcDefinition& sgc, const specimen::SceneDefinition& scene,
                              double massScale) {
   return rateForInertialNumber(sgc.targetInertialNumber, meanDiameter(scene.particles),
                                scene.particles.density_kg_m3, sgc.servo.pressure_kPa * units::kPa,
                                massScale);
 }
 
-double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene) {
+double automaticMassScale(const SgcDefinition& sgc, const specimen::SceneDefinition& scene) {
   return massScaleForInertialNumber(sgc.targetInertialNumber, designShearRate(sgc.gyration),
                                     meanDiameter(scene.particles), scene.particles.density_kg_m3,
                                     sgc.servo.pressure_kPa * units::kPa);

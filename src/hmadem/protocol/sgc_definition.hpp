@@ -8,7 +8,7 @@
 #include "hmadem/control/gyratory_motion.hpp"
 #include "hmadem/control/servo_plate.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -44,20 +44,20 @@ struct SgcDefinition {
 
 // Reads [sgc] (and records whether [engine] inertial_mass_scale was given). Checks the mold
 // against the largest particle of `scene`.
-SgcDefinition readSgc(io::ScenarioReader& reader, const SceneDefinition& scene);
+SgcDefinition readSgc(io::ScenarioReader& reader, const specimen::SceneDefinition& scene);
 
 // The design shear rate of a gyration (1/s): the mold's tilt θ swept at 2πf, plus a vertical
 // strain rate of 1 % per gyration (early compaction). An angle of 0 uses the rate of 1.25°.
 double designShearRate(const control::GyratoryMotionParameters& gyration);
 // Mean particle diameter (m).
-double meanDiameter(const ParticleDefinition& particles);
+double meanDiameter(const specimen::ParticleDefinition& particles);
 // The fastest compression whose inertial number is the target at mass scale S (1/s):
 // ε̇ = I_target / (d̄·√(S·ρ/p)). With the automatic S this is the design shear rate itself.
-double quasiStaticStrainRate(const SgcDefinition& sgc, const SceneDefinition& scene,
+double quasiStaticStrainRate(const SgcDefinition& sgc, const specimen::SceneDefinition& scene,
                              double massScale);
 
 // The mass scale S ≥ 1 that gives the target inertial number at the design shear rate
 // (motion/density_scaling.hpp).
-double automaticMassScale(const SgcDefinition& sgc, const SceneDefinition& scene);
+double automaticMassScale(const SgcDefinition& sgc, const specimen::SceneDefinition& scene);
 
 }  // namespace hmadem::protocol

@@ -50,7 +50,7 @@ const char* kinematicsName(const SgcDefinition& sgc) {
 }  // namespace
 
 int runSgc(io::ScenarioReader& reader, const RunOptions& options) {
-  const SceneDefinition definition = readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   const SettleDefinition settle = readSettle(reader);
   SgcDefinition sgc = readSgc(reader, definition);
   reader.finish();  // every key checked before any work starts

@@ -11,7 +11,7 @@
 #include "hmadem/core/units.hpp"
 #include "hmadem/protocol/run_checkpoint.hpp"
 #include "hmadem/protocol/run_report.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 namespace {
@@ -29,7 +29,7 @@ class ScalingGuard {
         restores_(restores) {}
   void apply(const StepScaling& s) {
     scene_.inertialMassScale = s.inertialMassScale;
-    applySizeDensityScaling(scene_.particles, stepLaws(scene_), s.size);
+    applySizeDensityScaling(scene_.particles, specimen::stepLaws(scene_), s.size);
     scene_.gravity = trueGravity_ * s.weightScale;
     scene_.dt = s.dt;
     current_ = s;

@@ -21,11 +21,13 @@ double VibratoryDefinition::amplitude_N() const {
                                 : vibrators * eccentricSettingForce_N(eccentricSetting);
 }
 
-VibratoryDefinition readVibratory(io::ScenarioReader& reader, const SceneDefinition& scene) {
+VibratoryDefinition readVibratory(io::ScenarioReader& reader,
+                                  const specimen::SceneDefinition& scene) {
   VibratoryDefinition d;
-  requireFilmOutflow(reader, scene.film,
-                     "the vibratory head does not hand the film the pores' air share (only the "
-                     "SGC platen does)");
+  specimen::requireFilmOutflow(
+      reader, scene.film,
+      "the vibratory head does not hand the film the pores' air share (only the "
+      "SGC platen does)");
   d.staticPressure_kPa =
       reader.number("vibratory.static_pressure_kPa", Range::open(0.0, 1e5), d.staticPressure_kPa);
   d.eccentricSetting = static_cast<int>(
@@ -57,14 +59,14 @@ VibratoryDefinition readVibratory(io::ScenarioReader& reader, const SceneDefinit
   d.massScale = scene.engine.inertialMassScale;
 
   const double largest_mm = scene.particles.diameterMax_mm;
-  const double inner_mm = scene.mold.shape == MoldShape::Cylinder
+  const double inner_mm = scene.mold.shape == specimen::MoldShape::Cylinder
                               ? scene.mold.diameter_mm
                               : std::min(scene.mold.length_mm, scene.mold.width_mm);
   if (largest_mm >= inner_mm) {
     throw InputError(
-        reader.context(
-            scene.mold.shape == MoldShape::Cylinder ? "mold.diameter_mm" : "mold.width_mm",
-            "> the largest particle (" + std::to_string(largest_mm) + " mm)"),
+        reader.context(scene.mold.shape == specimen::MoldShape::Cylinder ? "mold.diameter_mm"
+                                                                         : "mold.width_mm",
+                       "> the largest particle (" + std::to_string(largest_mm) + " mm)"),
         "the mold is smaller than the largest particle");
   }
   return d;

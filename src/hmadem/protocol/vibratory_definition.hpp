@@ -6,7 +6,7 @@
 #include "hmadem/control/forced_plate.hpp"
 #include "hmadem/control/servo_plate.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem::protocol {
 
@@ -42,7 +42,8 @@ struct VibratoryDefinition {
 };
 
 // Reads [vibratory]. The mold may be a cylinder (150 mm) or a box (the 125 × 300 mm beam).
-VibratoryDefinition readVibratory(io::ScenarioReader& reader, const SceneDefinition& scene);
+VibratoryDefinition readVibratory(io::ScenarioReader& reader,
+                                  const specimen::SceneDefinition& scene);
 
 // The force function of the head for a mold of cross-section `area_m2`, starting at `t0`.
 control::VibrationForce vibrationForce(const VibratoryDefinition& v, double area_m2, double t0);

@@ -172,7 +172,7 @@ std::vector<Stage> vibratoryStages(const VibratoryDefinition& vibratory, const S
 // `hmadem run` for protocol "vibratory": the compaction runner with these stages, and
 // summary.json's vibratory keys: the force function used and the air voids at the start.
 int runVibratory(io::ScenarioReader& reader, const RunOptions& options) {
-  const SceneDefinition definition = readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   const SettleDefinition settle = readSettle(reader);
   const VibratoryDefinition vibratory = readVibratory(reader, definition);
   reader.finish();  // every key checked before any work starts

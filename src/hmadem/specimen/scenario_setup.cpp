@@ -1,4 +1,4 @@
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 #include <fmt/format.h>
 
@@ -18,7 +18,7 @@
 #include "hmadem/mix/volumetrics.hpp"
 #include "hmadem/motion/time_step.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 using io::IntRange;
 using io::Range;
@@ -329,4 +329,4 @@ VerletGridSettings neighbourSettings(const EngineSettings& engine) {
   return s;
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

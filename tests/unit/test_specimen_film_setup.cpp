@@ -9,9 +9,9 @@
 
 #include "hmadem/core/error.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/film_setup.hpp"
+#include "hmadem/specimen/film_setup.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 namespace {
 
 FilmDefaults twoSizes() {
@@ -72,4 +72,4 @@ TEST(FilmSetup, WithoutAMixTheFilmNeedsAThickness) {
 }
 
 }  // namespace
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

@@ -1,4 +1,4 @@
-#include "hmadem/protocol/particle_shapes.hpp"
+#include "hmadem/specimen/particle_shapes.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,7 +7,7 @@
 #include "hmadem/engine/clump_builder.hpp"
 #include "hmadem/io/clump_template_file.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 ShapeDefinition readShape(io::ScenarioReader& reader) {
   ShapeDefinition d;
@@ -60,4 +60,4 @@ void applyShapes(Scene& scene, const ShapeDefinition& shape, const ShapePlan& pl
   }
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

@@ -11,7 +11,7 @@
 #include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 // What the mix says about the film, before the scenario's keys: the mastic shell of the specimen's
 // particles and the mix's binder film (mix/film_thickness.hpp); unset without a mix.
@@ -62,4 +62,4 @@ void requireFilmOutflow(io::ScenarioReader& reader, const FilmReport& film,
 nlohmann::json filmJson(const FilmReport& film);
 std::string filmLogLine(const FilmReport& film);
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

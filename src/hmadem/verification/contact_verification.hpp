@@ -23,7 +23,7 @@
 
 #include "hmadem/rheology/burgers_model.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::verification {
 
 enum class VerificationTest { Relaxation, Creep, Sinusoid };
 
@@ -88,4 +88,4 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
 
 const char* testName(VerificationTest test);
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::verification

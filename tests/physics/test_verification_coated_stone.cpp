@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "hmadem/contact/coated_stone_law.hpp"
-#include "hmadem/protocol/burgers_load_response.hpp"
-#include "hmadem/protocol/contact_verification.hpp"
+#include "hmadem/verification/burgers_load_response.hpp"
+#include "hmadem/verification/contact_verification.hpp"
 
 namespace hmadem {
 namespace {
@@ -17,15 +17,15 @@ namespace {
 // K_k = K_m = 1.2e8 N/m, C_k = C_m = 3e8 N·s/m, R = 1 (fig. 2.7).
 const rheology::BurgersParameters kDocumentCase{1.2e8, 3e8, 1.2e8, 3e8};
 
-protocol::ContactVerificationResult creepWithFilm(double thickness_m, double residual_m,
-                                                  std::optional<double> duration = {}) {
-  protocol::ContactVerificationRequest r;
-  r.test = protocol::VerificationTest::Creep;
+verification::ContactVerificationResult creepWithFilm(double thickness_m, double residual_m,
+                                                      std::optional<double> duration = {}) {
+  verification::ContactVerificationRequest r;
+  r.test = verification::VerificationTest::Creep;
   r.contact = kDocumentCase;
   r.filmThickness_m = thickness_m;
   r.filmResidual_m = residual_m;
   r.duration_s = duration;
-  return protocol::runContactVerification(protocol::resolve(r));
+  return verification::runContactVerification(verification::resolve(r));
 }
 
 TEST(CoatedStone, CreepSaturatesAtTheSqueezableFilmAsTheClosedFormSays) {
@@ -50,19 +50,19 @@ TEST(CoatedStone, ThickFilmIsTodaysBurgersCreep) {
   const auto out = creepWithFilm(10.0, 0.0, 25.0);
   double worst = 0.0;
   for (const auto& sample : out.samples) {
-    const double burgers = protocol::creepOverlap(kDocumentCase, 1.2e5, sample.time_s);
+    const double burgers = verification::creepOverlap(kDocumentCase, 1.2e5, sample.time_s);
     worst = std::max(worst, std::abs(sample.simulated - burgers) / burgers);
   }
   EXPECT_LT(worst, 1e-3);
 }
 
 TEST(CoatedStone, RelaxationAtAFixedCompressionHasTheFilmsViscosity) {
-  protocol::ContactVerificationRequest r;
-  r.test = protocol::VerificationTest::Relaxation;
+  verification::ContactVerificationRequest r;
+  r.test = verification::VerificationTest::Relaxation;
   r.contact = kDocumentCase;
   r.filmThickness_m = 1e-3;  // a = 2 mm, u0 = 1 mm: the dashpot at half its fluidity
   r.overlap_m = 1e-3;
-  const auto out = protocol::runContactVerification(protocol::resolve(r));
+  const auto out = verification::runContactVerification(verification::resolve(r));
   EXPECT_LT(out.maxRelativeError, 0.005);  // the 0.5 % of the film-free relaxation check
 }
 

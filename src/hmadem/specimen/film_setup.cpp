@@ -1,11 +1,11 @@
-#include "hmadem/protocol/film_setup.hpp"
+#include "hmadem/specimen/film_setup.hpp"
 
 #include <fmt/core.h>
 
 #include "hmadem/core/units.hpp"
 #include "hmadem/mix/film_thickness.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 using io::Range;
 
@@ -173,4 +173,4 @@ std::string filmLogLine(const FilmReport& film) {
       film.coreModulus_GPa, film.coreFrictionAngle_deg);
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

@@ -7,7 +7,7 @@
 
 #include "hmadem/rheology/burgers_model.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::verification {
 
 // Relaxation: force at a fixed overlap u0 (eq. 2.41 = u0·E(t), eq. 3.9 in contact form).
 inline double relaxationForce(const rheology::BurgersParameters& p, double overlap, double t) {
@@ -43,4 +43,4 @@ inline double sinusoidOverlapRateAtStart(const rheology::BurgersParameters& p, d
          amplitude * omega / p.maxwellStiffness;
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::verification

@@ -8,10 +8,10 @@
 
 #include "hmadem/contact/burgers_law.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/protocol/burgers_load_response.hpp"
-#include "hmadem/protocol/contact_verification.hpp"
+#include "hmadem/verification/burgers_load_response.hpp"
+#include "hmadem/verification/contact_verification.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::verification {
 namespace {
 
 // K_k = K_m = 1.2e8 N/m, C_k = C_m = 3e8 N·s/m, R = 1 (fig. 2.7).
@@ -131,4 +131,4 @@ TEST(ContactVerification, BadParametersAreInputErrors) {
 }
 
 }  // namespace
-}  // namespace hmadem::protocol
+}  // namespace hmadem::verification

@@ -17,7 +17,7 @@
 #include "hmadem/geometry/clump_shape.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 struct ShapeDefinition {
   std::optional<ClumpShape> clump;  // empty: all spheres
@@ -41,4 +41,4 @@ ShapePlan planShapes(const ShapeDefinition& shape, std::size_t grains, std::uint
 void applyShapes(Scene& scene, const ShapeDefinition& shape, const ShapePlan& plan,
                  std::uint64_t seed);
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen

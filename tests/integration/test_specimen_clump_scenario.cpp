@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "hmadem/core/error.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem {
 namespace {
@@ -26,9 +26,9 @@ diameter_min_mm = 8.0
 diameter_max_mm = 12.0
 )" + extra;
   io::ScenarioReader reader = io::ScenarioReader::fromString(text, "clumps.toml");
-  const protocol::SceneDefinition d = protocol::readSceneDefinition(reader);
+  const specimen::SceneDefinition d = specimen::readSceneDefinition(reader);
   reader.finish();
-  return protocol::buildScene(d);
+  return specimen::buildScene(d);
 }
 
 double totalMass(const Scene& s) {

@@ -1,4 +1,4 @@
-#include "hmadem/protocol/contact_verification.hpp"
+#include "hmadem/verification/contact_verification.hpp"
 
 #include <fmt/core.h>
 
@@ -10,9 +10,9 @@
 #include "hmadem/contact/coated_stone_law.hpp"
 #include "hmadem/core/error.hpp"
 #include "hmadem/engine/simulation.hpp"
-#include "hmadem/protocol/burgers_load_response.hpp"
+#include "hmadem/verification/burgers_load_response.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::verification {
 namespace {
 
 constexpr double kStiffnessToRate = 200.0;  // sqrt(K_m/m) / fastest rate of the test
@@ -289,4 +289,4 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
   return result;
 }
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::verification

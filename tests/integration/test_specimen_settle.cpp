@@ -10,7 +10,7 @@
 #include "hmadem/core/units.hpp"
 #include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/protocol/scenario_setup.hpp"
+#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem {
 
@@ -30,9 +30,9 @@ normal_stiffness_N_per_m = 2.0e4
 friction = 0.5
 )";
   io::ScenarioReader reader = io::ScenarioReader::fromString(scenario, "settle-test.toml");
-  const protocol::SceneDefinition definition = protocol::readSceneDefinition(reader);
+  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
   reader.finish();
-  Simulation sim(protocol::buildScene(definition));
+  Simulation sim(specimen::buildScene(definition));
   const double dt = sim.scene().dt;
   sim.run(static_cast<std::uint64_t>(0.8 / dt));
   const Particles& p = sim.scene().particles;

@@ -16,10 +16,10 @@
 #include "hmadem/motion/size_density_scaling.hpp"
 #include "hmadem/motion/time_step.hpp"
 #include "hmadem/neighbor/verlet_grid.hpp"
-#include "hmadem/protocol/film_setup.hpp"
-#include "hmadem/protocol/particle_shapes.hpp"
+#include "hmadem/specimen/film_setup.hpp"
+#include "hmadem/specimen/particle_shapes.hpp"
 
-namespace hmadem::protocol {
+namespace hmadem::specimen {
 
 enum class MoldShape { Cylinder, Box };
 
@@ -102,4 +102,4 @@ StepLaws stepLaws(const Scene& scene);
 double timeStepAt(const Scene& scene, const EngineSettings& engine, double massScale);
 VerletGridSettings neighbourSettings(const EngineSettings& engine);
 
-}  // namespace hmadem::protocol
+}  // namespace hmadem::specimen
