@@ -3,6 +3,7 @@
 // contact frame (Cundall & Strack 1979; the "hooke/history" model of LIGGGHTS).
 
 #include <cmath>
+#include <limits>
 
 #include "hmadem/contact/contact_geometry.hpp"
 
@@ -58,12 +59,17 @@ class LinearLaw {
     rotateIntoTangentPlane(h.shearForce, g.normal);
     h.shearForce -= kt_ * dt * tangentialVelocity;
     const double cap = friction_ * std::max(0.0, f.normal);
-    const double magnitude = h.shearForce.norm();
-    if (magnitude > cap) {
-      h.shearForce *= cap / magnitude;
-      h.flags |= 1u;  // sliding
-    } else {
-      h.flags &= ~1u;
+    // Slip when |F_s| > cap. A sticking contact well below the cap is told without the root: the
+    // margin of 4ε covers the rounding of cap² and of the root, so the decision, and every bit of
+    // the result, is the one the root gives (the root's latency was the loop's largest stall).
+    const double magnitude2 = h.shearForce.squaredNorm();
+    h.flags &= ~1u;
+    if (magnitude2 >= cap * cap * (1.0 - 4.0 * std::numeric_limits<double>::epsilon())) {
+      const double magnitude = std::sqrt(magnitude2);
+      if (magnitude > cap) {
+        h.shearForce *= cap / magnitude;
+        h.flags |= 1u;  // sliding
+      }
     }
     f.tangential = h.shearForce;
     h.normalForce = f.normal;
