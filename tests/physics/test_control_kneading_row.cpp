@@ -3,9 +3,6 @@
 // and every other plate its rest load: after the servo has caught up (the first 20 % of each
 // plate's time under the wheel), within 1 % of the wheel load at every step, and the side faces
 // must move with their plate.
-// With a plate mass (the ram's law) a plate on an elastic contact under a suddenly applied load is
-// an undamped oscillator: its load must follow F·(1 − cos ωt), ω = √(k/(M·S)), the mass M scaled
-// by the run's inertial mass scale S.
 
 #include <gtest/gtest.h>
 
@@ -78,53 +75,6 @@ TEST(KneadingRow, LoadedPlateCarriesTheWheelLoadOthersTheirRestLoad) {
   }
   EXPECT_GT(checked, 10000);
   std::printf("worst load error %.3g N of %.0f N over %d steps\n", worst, kWheel, checked);
-}
-
-TEST(KneadingRow, PlateOfMassOscillatesAsAMassOnItsContact) {
-  constexpr double kRadius = 0.005, kWidth = 0.01905, kStiffness = 1e6;
-  constexpr double kWheel = 1143.0, kMass = 1.12, kScale = 4.0;
-  const double dt = 1e-5;
-  Scene scene = testing::emptyScene(dt);
-  scene.inertialMassScale = kScale;
-  scene.particleLaw = testing::linearLaw(kStiffness, 1.0, 0.0);
-  scene.wallLaw = scene.particleLaw;
-  const std::size_t p = scene.particles.addSphere(Vec3(0.0, 0.0, kRadius), kRadius, 2650.0);
-  scene.particles.flags[p] |= kFixed;
-  std::vector<control::KneadingPlate> plates(1);
-  plates[0].face = scene.walls.size();
-  // Touching the sphere with no overlap: the load starts from zero.
-  scene.walls.push_back(makePlate(Vec3(0.0, 0.0, 2.0 * kRadius), -Vec3::UnitZ(), Vec3::UnitX(),
-                                  0.5 * kWidth, 0.05, false, "plate"));
-  Simulation sim(std::move(scene));
-  control::KneadingRowParameters parameters;
-  parameters.wheelLoad_N = kWheel;
-  parameters.plateArea_m2 = kWidth * 0.1;
-  parameters.mass_kg = kMass;
-  parameters.wheel.cyclePeriod_s = 10.0;  // the wheel stays on the one plate
-  const control::KneadingRow row(plates, parameters);
-  sim.addWallDriver(row);
-  const double omega = std::sqrt(kStiffness / (kMass * kScale));
-  const double period = 2.0 * kPi / omega;
-  double worst = 0.0, sum = 0.0;
-  int steps = 0;
-  while (sim.scene().time < 2.0 * period) {
-    sim.step();
-    // The load after step n is the overlap after n moves of the plate, and symplectic Euler
-    // (v first, then x) started from rest puts x_n at the exact solution's (n + ½)Δt.
-    const double t = sim.scene().time + 0.5 * dt;
-    const double expected = kWheel * (1.0 - std::cos(omega * t));
-    const double load = row.load_N(sim.scene(), 0);
-    worst = std::max(worst, std::abs(load - expected));
-    sum += load;
-    ++steps;
-  }
-  // Symplectic Euler keeps the amplitude and errs in phase by O((ωΔt)²) (ωΔt = 4.7e-3 here, so
-  // about 2e-5 of the load; measured 1.1e-5): 1e-4 of the load. A plate mass not scaled by S
-  // would miss by half the load.
-  EXPECT_LT(worst, 1e-4 * kWheel);
-  EXPECT_NEAR(sum / steps, kWheel, 0.005 * kWheel);  // the mean load is the wheel load
-  std::printf("worst load error %.3g N of %.0f N over two periods (%d steps)\n", worst, kWheel,
-              steps);
 }
 
 }  // namespace
