@@ -4,7 +4,6 @@
 #include <cmath>
 #include <utility>
 
-#include "hmadem/control/ram_plate.hpp"
 #include "hmadem/control/servo_plate.hpp"
 
 namespace hmadem::control {
@@ -55,9 +54,7 @@ std::vector<double> KneadingRow::contactStiffness(const Scene& scene) const {
 }
 
 void KneadingRow::operator()(Scene& scene) const {
-  const bool free = parameters_.mass_kg > 0.0;
-  const std::vector<double> stiffness =
-      free ? std::vector<double>(plates_.size(), 0.0) : contactStiffness(scene);
+  const std::vector<double> stiffness = contactStiffness(scene);
   for (std::size_t i = 0; i < plates_.size(); ++i) {
     ServoPlateParameters servo;
     servo.area_m2 = parameters_.plateArea_m2;
@@ -66,16 +63,12 @@ void KneadingRow::operator()(Scene& scene) const {
     servo.gain = parameters_.gain;
     servo.maxSpeed_mm_s = parameters_.maxSpeed_mm_s;
     const bool touching = scene.walls[plates_[i].face].force.z() > 0.0;
-    if (!free && !touching && parameters_.contactStiffness_N_per_m > 0.0 && target > 0.0) {
+    if (!touching && parameters_.contactStiffness_N_per_m > 0.0 && target > 0.0) {
       const double approach =
           parameters_.gain * target / (parameters_.contactStiffness_N_per_m * scene.dt);  // m/s
       servo.maxSpeed_mm_s = std::min(servo.maxSpeed_mm_s, 1e3 * approach);
     }
-    if (free) {
-      RamPlate(ServoPlate(plates_[i].face, servo), parameters_.mass_kg)(scene);
-    } else {
-      ServoPlate(plates_[i].face, servo).drive(scene, stiffness[i]);
-    }
+    ServoPlate(plates_[i].face, servo).drive(scene, stiffness[i]);
     const Vec3 velocity = scene.walls[plates_[i].face].velocity;
     for (std::size_t side : plates_[i].sides) {
       scene.walls[side].velocity = velocity;

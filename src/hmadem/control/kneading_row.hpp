@@ -7,10 +7,7 @@
 // (ServoPlate) toward its load of the instant. Force control, not a free rigid plate: free plates
 // of true mass, suddenly unloaded, are thrown up by the mix's elastic rebound and come down on it
 // again at the next pass (tried: they flew 0.1-0.5 m); a force-controlled plate transmits the
-// load whatever its mass and density scale. The servo's rule acts per step, so in real time a
-// plate reacts faster the smaller Δt (docs/validation/kneading.md, "The mass scale with the film");
-// with mass_kg > 0 each plate is instead a free mass under its load (RamPlate), as the steel plate
-// of the compactor is, with its inertia scaled as the particles' are.
+// load whatever its mass and density scale.
 //
 // A plate is a solid steel block, not a sheet: besides its loaded bottom face (walls[face]) it may
 // have vertical side faces (walls[sides]) that move with it, so a particle next to a lowered plate
@@ -31,15 +28,11 @@ struct KneadingPlate {
 };
 
 struct KneadingRowParameters {
-  double wheelLoad_N = 1143.0;  // 600 kPa on a 19.05 × 100 mm plate; APA maximum 1178 N
-  double restLoad_N = 0.0;      // load of a plate the wheel is not over (its weight)
-  double seatLoad_N = 0.0;      // load of every plate before the wheel starts (seating)
-  double plateArea_m2 = 0.0;    // bottom face area, > 0
-  double gain = 0.5;            // servo gain (ServoPlateParameters::gain)
-  // > 0: each plate moves as this mass (kg, times the run's inertial mass scale) under its load
-  // of the instant, the ram's law (RamPlate), instead of the servo: a response in real time that
-  // does not depend on Δt. The servo's speed cap stays as the guard.
-  double mass_kg = 0.0;
+  double wheelLoad_N = 1143.0;    // 600 kPa on a 19.05 × 100 mm plate; APA maximum 1178 N
+  double restLoad_N = 0.0;        // load of a plate the wheel is not over (its weight)
+  double seatLoad_N = 0.0;        // load of every plate before the wheel starts (seating)
+  double plateArea_m2 = 0.0;      // bottom face area, > 0
+  double gain = 0.5;              // servo gain (ServoPlateParameters::gain)
   double maxSpeed_mm_s = 2000.0;  // servo speed cap
   // Stiffness of the stiffest single contact a plate can meet (N/m; 0: none given). A plate
   // touching nothing approaches at most so fast that one step's overlap on such a contact makes

@@ -80,11 +80,6 @@ KneadingDefinition readKneading(io::ScenarioReader& reader,
   d.plateWeight = reader.boolean("kneading.plate_weight", d.plateWeight);
   d.seatPressure_kPa = reader.number("kneading.seat_pressure_kPa",
                                      Range::closed(0.0, d.platePressure_kPa), d.seatPressure_kPa);
-  d.plateMass = reader.choice("kneading.plate_control", {"servo", "mass"}, "servo") == "mass";
-  if (d.plateMass && reader.has("kneading.servo_gain")) {
-    throw InputError(reader.context("kneading.servo_gain", "only with plate_control = \"servo\""),
-                     "a servo gain for plates that move as masses");
-  }
   d.servoGain = reader.number("kneading.servo_gain", Range::openClosed(0.0, 1.0), d.servoGain);
   d.servoMaxSpeed_mm_s =
       reader.number("kneading.servo_max_speed_mm_s", Range::open(0.0, 1e5), d.servoMaxSpeed_mm_s);

@@ -25,10 +25,7 @@ struct KneadingDefinition {
   double plateMass_kg = 0.0;  // 0 until read: the steel block
   bool plateWeight = true;
   double seatPressure_kPa = 20.0;  // all plates pushed by this before the wheel starts
-  // What moves a plate: the servo of appendix C (KneadingRow), or (plate_control = "mass") its
-  // mass under its load, the ram's law; the servo's speed cap guards both.
-  bool plateMass = false;
-  double servoGain = 0.5;  // the plates' servo (appendix C), see KneadingRow
+  double servoGain = 0.5;          // the plates' servo (appendix C), see KneadingRow
   double servoMaxSpeed_mm_s = 2000.0;
   int passes = 20;               // stop after this many passes (a cycle is two passes)
   double stopHeight_mm = 0.0;    // 0: no height stop (mean height of the plates)

@@ -87,7 +87,6 @@ Stage seat(const KneadingDefinition& kneading, double boxWidth_m, io::RunOutput&
         parameters.restLoad_N, kneading.seatPressure_kPa * units::kPa * kneading.plateArea_m2());
     parameters.plateArea_m2 = kneading.plateArea_m2();
     parameters.gain = kneading.servoGain;
-    if (kneading.plateMass) parameters.mass_kg = kneading.plateMass_kg;
     parameters.maxSpeed_mm_s = kneading.servoMaxSpeed_mm_s;
     double largest = 0.0;
     for (std::size_t p = 0; p < scene.particles.size(); ++p) {
@@ -256,7 +255,6 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
                         {"wheel_load_N", kneading.wheelLoad_N},
                         {"plate_pressure_kPa", kneading.platePressure_kPa},
                         {"plate_mass_kg", kneading.plateMass_kg},
-                        {"plate_control", kneading.plateMass ? "mass" : "servo"},
                         {"plate_weight", kneading.plateWeight},
                         {"seat_pressure_kPa", kneading.seatPressure_kPa},
                         {"passes", kneading.passes},
