@@ -17,7 +17,7 @@
 namespace hmadem::protocol {
 
 std::vector<std::string> kneadingCurveColumns() {
-  return {"height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate"};
+  return {"height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate", "height_now_mm"};
 }
 
 namespace {
@@ -131,10 +131,23 @@ Stage seat(const KneadingDefinition& kneading, double boxWidth_m, io::RunOutput&
 }
 
 // What a pass's row is measured from since the last row.
+// Each plate's height is taken when the wheel is over it (`loaded`, its last step under the wheel):
+// the surface of the mix under the wheel load. A plate the wheel has left carries only its weight
+// and rides up with the mix its neighbours push aside or with the mix's rebound, so the plates'
+// heights of the instant are not the specimen's under load; they are kept as height_now_mm.
 struct PassMeasures {
   double volume = 0.0, loadSum = 0.0;
   std::uint64_t samples = 0;
   int done = 0, plate = 0;
+  std::vector<double> loaded;  // each plate's height when the wheel was last over it (m)
+  void persist(StateArchive& archive) {
+    archive.value(volume);
+    archive.value(loadSum);
+    archive.value(samples);
+    archive.value(done);
+    archive.value(plate);
+    archive.array(loaded);
+  }
 };
 
 Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::RunOutput& output,
@@ -143,8 +156,14 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
   Stage stage;
   stage.name = "knead";
   stage.output = &output;
-  stage.begin = [=](Simulation& sim) { m->volume = solidVolume_m3(sim.scene()); };
-  stage.persist = [=](StateArchive& archive) { archive.value(*m); };
+  stage.begin = [=](Simulation& sim) {
+    m->volume = solidVolume_m3(sim.scene());
+    m->loaded.resize(static_cast<std::size_t>((**row).plateCount()));
+    for (int i = 0; i < (**row).plateCount(); ++i) {
+      m->loaded[static_cast<std::size_t>(i)] = (**row).height_m(sim.scene(), i);  // all seated
+    }
+  };
+  stage.persist = [=](StateArchive& archive) { m->persist(archive); };
   stage.open = [](const Scene&) { return StepVerdict{true, false, true, 0.0, ""}; };
   stage.beforeStep = [=](const Scene& scene) {
     m->plate = (**row).parameters().wheel.plateUnderWheel(scene.time);
@@ -152,6 +171,7 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
   stage.afterStep = [=](const Scene& scene) {
     m->loadSum += (**row).load_N(scene, m->plate);
     ++m->samples;
+    m->loaded[static_cast<std::size_t>(m->plate)] = (**row).height_m(scene, m->plate);
   };
   stage.clock = [=, &kneading](const Scene& scene) {
     const int now = (**row).parameters().wheel.pass(scene.time + 1e-9 * kneading.cyclePeriod_s);
@@ -165,26 +185,32 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
     v.stop = low ? "height" : m->done >= kneading.passes ? "passes" : "";
     return v;
   };
-  // The mean height of the plates' bottom faces, with the lowest and the highest.
-  auto heights = [row](const Scene& scene) {
+  // The mean of the plates' heights under the wheel, with the lowest and the highest.
+  auto heights = [m]() {
     double sum = 0.0, lo = 1e300, hi = -1e300;
-    for (int i = 0; i < (**row).plateCount(); ++i) {
-      const double z = (**row).height_m(scene, i);
+    for (const double z : m->loaded) {
       sum += z;
       lo = std::min(lo, z);
       hi = std::max(hi, z);
     }
-    return std::array<double, 3>{sum / (**row).plateCount(), lo, hi};
+    return std::array<double, 3>{sum / static_cast<double>(m->loaded.size()), lo, hi};
   };
-  stage.height_m = [heights](const Scene& scene) { return heights(scene)[0]; };
+  // The mean height of the plates' bottom faces now.
+  auto heightNow = [row](const Scene& scene) {
+    double sum = 0.0;
+    for (int i = 0; i < (**row).plateCount(); ++i) sum += (**row).height_m(scene, i);
+    return sum / (**row).plateCount();
+  };
+  stage.height_m = [heights](const Scene&) { return heights()[0]; };
   stage.row = [=, &kneading](Simulation& sim, double cycle) {
     const Scene& scene = sim.scene();
-    const std::array<double, 3> h = heights(scene);
+    const std::array<double, 3> h = heights();
     const double voids = airVoidsPct(m->volume, frame.area_m2, h[0], frame.ratios);
     const double load = m->samples > 0 ? m->loadSum / static_cast<double>(m->samples) : 0.0;
     return curveRow(scene, cycle, h[0], voids, load / kneading.plateArea_m2(), sim.kineticEnergy(),
                     {units::toMm(h[1]), units::toMm(h[2]), load,
-                     static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time))});
+                     static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time)),
+                     units::toMm(heightNow(scene))});
   };
   stage.recorded = [=, &output](Simulation&, const io::CurveRow& r) {
     output.log().print(
