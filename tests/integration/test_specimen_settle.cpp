@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hmadem/analysis/sphere_volumes.hpp"
+#include "../support/packing_measures.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
@@ -37,20 +37,15 @@ friction = 0.5
   sim.run(static_cast<std::uint64_t>(0.8 / dt));
   const Particles& p = sim.scene().particles;
 
-  double top = 0.0;
+  const double top = testing::packingTop(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    top = std::max(top, p.position[i].z() + p.radius[i]);
     ASSERT_LT(std::hypot(p.position[i].x(), p.position[i].y()), 0.05) << "particle left the mold";
     ASSERT_GT(p.position[i].z(), 0.0);
   }
   const double d = 0.010;
   const double rho = 0.05 - 2.0 * d, zLo = 2.0 * d, zHi = top - 3.0 * d;
   ASSERT_GT(zHi - zLo, 4.0 * d);
-  double solid = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    solid += analysis::sphereCylinderSlabVolume(p.position[i], p.radius[i], rho, zLo, zHi);
-  }
-  const double fraction = solid / (kPi * rho * rho * (zHi - zLo));
+  const double fraction = testing::cylinderSolidFraction(p, rho, zLo, zHi);
   EXPECT_GT(fraction, 0.55);
   EXPECT_LT(fraction, 0.64);
   EXPECT_LT(sim.kineticEnergy(), 1e-4 * 1500 * p.mass[0] * 9.81 * d) << "not at rest";

@@ -9,7 +9,7 @@
 
 #include <fstream>
 
-#include "hmadem/analysis/sphere_volumes.hpp"
+#include "../support/packing_measures.hpp"
 #include "hmadem/engine/simulation.hpp"
 #include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/mix/mix_file.hpp"
@@ -62,20 +62,15 @@ friction = 0.5
   EXPECT_GT(p.size(), 300u);
 
   sim.run(static_cast<std::uint64_t>(1.0 / sim.scene().dt));
-  double top = 0.0;
+  const double top = testing::packingTop(p);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    top = std::max(top, p.position[i].z() + p.radius[i]);
     ASSERT_LT(std::hypot(p.position[i].x(), p.position[i].y()), 0.075) << "left the mold";
     ASSERT_GT(p.position[i].z() - p.radius[i], -1e-3) << "fell through the bottom";
   }
   const double dMax = 0.025;
   const double rho = 0.075 - dMax, zLo = dMax, zHi = top - 1.5 * dMax;
   ASSERT_GT(zHi - zLo, 2.0 * dMax);
-  double solid = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    solid += analysis::sphereCylinderSlabVolume(p.position[i], p.radius[i], rho, zLo, zHi);
-  }
-  const double fraction = solid / (kPi * rho * rho * (zHi - zLo));
+  const double fraction = testing::cylinderSolidFraction(p, rho, zLo, zHi);
   EXPECT_GT(fraction, 0.55);
   EXPECT_LT(fraction, 0.66);
   std::cout << "bulk solid fraction " << fraction << " of " << p.size() << " particles\n";
