@@ -62,7 +62,7 @@ check(r.returncode == 0, f"run exits 0 (got {r.returncode}: {r.stderr[-2000:]})"
 
 rows, summary = check_run_folder(
     check, "out", files=["settle/curve.csv"],
-    columns=["height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate", "height_now_mm"],
+    columns=["height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate", "height_loaded_mm"],
     keys=["kneading"])
 passes = [float(row["cycle"]) for row in rows]
 check(passes == [0, 1, 2, 3, 4], f"one row per pass 0..4 ({passes})")
@@ -90,10 +90,13 @@ k = summary.get("kneading", {})
 check(k.get("plates") == 16, f"16 plates of 19.05 mm in 305 mm ({k.get('plates')})")
 check(abs(k.get("wheel_load_N", 0) - 600e3 * 0.01905 * 0.1) < 1e-6, "wheel load 600 kPa x 19.05 x 100 mm")
 check(k.get("cycle_period_s") == 0.6, "table 6.1: setting 50 = 0.6 s")
-# height_mm is the mean of each plate's height under the wheel; at pass 0 every plate is seated
-# under its seating load, so it is the plates' mean height of the instant (height_now_mm).
-check(abs(float(rows[0]["height_mm"]) - float(rows[0]["height_now_mm"])) < 1e-9,
-      f"pass 0: loaded heights = heights now ({rows[0]['height_mm']}, {rows[0]['height_now_mm']})")
+# height_loaded_mm is the mean of each plate's height at its last step under the wheel: at pass 0
+# every plate is seated under its seating load, so it is the plates' mean height then; later the
+# plate under the wheel sinks below the unloaded surface, so the mean of those heights is lower.
+check(abs(float(rows[0]["height_mm"]) - float(rows[0]["height_loaded_mm"])) < 1e-9,
+      f"pass 0: loaded heights = heights now ({rows[0]['height_mm']}, {rows[0]['height_loaded_mm']})")
+check(all(float(row["height_loaded_mm"]) < float(row["height_mm"]) for row in rows[1:]),
+      "passes 1..4: the plates sink under the wheel below the mean height")
 
 with open("out/specimen.csv") as f:
     specimen = list(csv.DictReader(f))

@@ -17,7 +17,7 @@
 namespace hmadem::protocol {
 
 std::vector<std::string> kneadingCurveColumns() {
-  return {"height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate", "height_now_mm"};
+  return {"height_min_mm", "height_max_mm", "wheel_load_N", "loaded_plate", "height_loaded_mm"};
 }
 
 namespace {
@@ -131,10 +131,11 @@ Stage seat(const KneadingDefinition& kneading, double boxWidth_m, io::RunOutput&
 }
 
 // What a pass's row is measured from since the last row.
-// Each plate's height is taken when the wheel is over it (`loaded`, its last step under the wheel):
-// the surface of the mix under the wheel load. A plate the wheel has left carries only its weight
-// and rides up with the mix its neighbours push aside or with the mix's rebound, so the plates'
-// heights of the instant are not the specimen's under load; they are kept as height_now_mm.
+// Each plate's height is also taken when the wheel is over it (`loaded`, its last step under the
+// wheel): how deep the wheel load pushes a plate into the mix. The row's height is the plates'
+// mean height of the instant, the unloaded surface but for the one plate under the wheel: a
+// plate under load sinks into the mix and the mix recovers much of it once the wheel has gone
+// (docs/validation/kneading.md, "The plates' speed").
 struct PassMeasures {
   double volume = 0.0, loadSum = 0.0;
   std::uint64_t samples = 0;
@@ -185,32 +186,33 @@ Stage knead(const KneadingDefinition& kneading, const SpecimenFrame& frame, io::
     v.stop = low ? "height" : m->done >= kneading.passes ? "passes" : "";
     return v;
   };
-  // The mean of the plates' heights under the wheel, with the lowest and the highest.
-  auto heights = [m]() {
+  // The mean height of the plates' bottom faces now, with the lowest and the highest.
+  auto heights = [row](const Scene& scene) {
     double sum = 0.0, lo = 1e300, hi = -1e300;
-    for (const double z : m->loaded) {
+    for (int i = 0; i < (**row).plateCount(); ++i) {
+      const double z = (**row).height_m(scene, i);
       sum += z;
       lo = std::min(lo, z);
       hi = std::max(hi, z);
     }
-    return std::array<double, 3>{sum / static_cast<double>(m->loaded.size()), lo, hi};
+    return std::array<double, 3>{sum / (**row).plateCount(), lo, hi};
   };
-  // The mean height of the plates' bottom faces now.
-  auto heightNow = [row](const Scene& scene) {
+  // The mean of the plates' heights at their last step under the wheel.
+  auto heightLoaded = [m]() {
     double sum = 0.0;
-    for (int i = 0; i < (**row).plateCount(); ++i) sum += (**row).height_m(scene, i);
-    return sum / (**row).plateCount();
+    for (const double z : m->loaded) sum += z;
+    return sum / static_cast<double>(m->loaded.size());
   };
-  stage.height_m = [heights](const Scene&) { return heights()[0]; };
+  stage.height_m = [heights](const Scene& scene) { return heights(scene)[0]; };
   stage.row = [=, &kneading](Simulation& sim, double cycle) {
     const Scene& scene = sim.scene();
-    const std::array<double, 3> h = heights();
+    const std::array<double, 3> h = heights(scene);
     const double voids = airVoidsPct(m->volume, frame.area_m2, h[0], frame.ratios);
     const double load = m->samples > 0 ? m->loadSum / static_cast<double>(m->samples) : 0.0;
     return curveRow(scene, cycle, h[0], voids, load / kneading.plateArea_m2(), sim.kineticEnergy(),
                     {units::toMm(h[1]), units::toMm(h[2]), load,
                      static_cast<double>((**row).parameters().wheel.plateUnderWheel(scene.time)),
-                     units::toMm(heightNow(scene))});
+                     units::toMm(heightLoaded())});
   };
   stage.recorded = [=, &output](Simulation&, const io::CurveRow& r) {
     output.log().print(
