@@ -90,6 +90,8 @@ k = summary.get("kneading", {})
 check(k.get("plates") == 16, f"16 plates of 19.05 mm in 305 mm ({k.get('plates')})")
 check(abs(k.get("wheel_load_N", 0) - 600e3 * 0.01905 * 0.1) < 1e-6, "wheel load 600 kPa x 19.05 x 100 mm")
 check(k.get("cycle_period_s") == 0.6, "table 6.1: setting 50 = 0.6 s")
+check(k.get("servo_gain") == 0.5 and k.get("servo_max_speed_mm_s") == 2000.0,
+      f"summary: the plates' servo at its defaults (gain {k.get('servo_gain')}, cap {k.get('servo_max_speed_mm_s')} mm/s)")
 # height_loaded_mm is the mean of each plate's height at its last step under the wheel: at pass 0
 # every plate is seated under its seating load, so it is the plates' mean height then; later the
 # plate under the wheel sinks below the unloaded surface, so the mean of those heights is lower.

@@ -26,6 +26,9 @@ struct KneadingDefinition {
   bool plateWeight = true;
   double seatPressure_kPa = 20.0;  // all plates pushed by this before the wheel starts
   double servoGain = 0.5;          // the plates' servo (appendix C), see KneadingRow
+  // The plates' speed cap: 2 m/s lets a plate carry the wheel load within its time under the wheel;
+  // a slower cap (100 mm/s) makes the result independent of the mass scale but the plates then
+  // carry a fraction of the load (docs/validation/kneading.md, "The plates' speed").
   double servoMaxSpeed_mm_s = 2000.0;
   int passes = 20;               // stop after this many passes (a cycle is two passes)
   double stopHeight_mm = 0.0;    // 0: no height stop (mean height of the plates)

@@ -285,6 +285,8 @@ int runKneading(io::ScenarioReader& reader, const RunOptions& options) {
                         {"plate_mass_kg", kneading.plateMass_kg},
                         {"plate_weight", kneading.plateWeight},
                         {"seat_pressure_kPa", kneading.seatPressure_kPa},
+                        {"servo_gain", kneading.servoGain},
+                        {"servo_max_speed_mm_s", kneading.servoMaxSpeed_mm_s},
                         {"passes", kneading.passes},
                         {"plate_sides", kneading.plateSides}};
   };
