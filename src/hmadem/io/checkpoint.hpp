@@ -14,8 +14,8 @@
 namespace hmadem::io {
 
 // 2: every input file, not the mix alone; 3: the SGC tally carries the mastic's pore pressure
-// (session 6)
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+// (session 6); 4: the kneading pass measures carry each plate's loaded height (session 13)
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 // A file the scenario reads besides itself: the [mix] file, a clump template.
 struct InputFile {
