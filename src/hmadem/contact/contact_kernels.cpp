@@ -75,17 +75,23 @@ void pairForces(Particles& particles, const ContactModel& model, double massScal
       g.effectiveMass = massScale * mi * mj / (mi + mj);
       g.film = film;
       const ContactForce f = law.force(g, history[k], step);
-      PairContactResult& out = results[k];
-      out.force = f.normal * g.normal + f.tangential;
-      out.moment = -g.normal.cross(f.tangential);
-      out.armI = armI;
-      out.armJ = armJ;
+      const Vec3 pairForce = f.normal * g.normal + f.tangential;
+      const Vec3 moment = -g.normal.cross(f.tangential);
       touching[k] = 1;
       if constexpr (decltype(direct)::value) {  // the gather's operations, in its order
-        force[i] += out.force;
-        torque[i] += out.armI * out.moment;
-        force[j] -= out.force;
-        torque[j] += out.armJ * out.moment;
+        // Summed at once, so the result is not stored: 64 bytes a contact and step less to
+        // write. A separated pair's result is still zeroed above, so that a later gather (the
+        // thread count may change) finds zero for every pair that does not touch.
+        force[i] += pairForce;
+        torque[i] += armI * moment;
+        force[j] -= pairForce;
+        torque[j] += armJ * moment;
+      } else {
+        PairContactResult& out = results[k];
+        out.force = pairForce;
+        out.moment = moment;
+        out.armI = armI;
+        out.armJ = armJ;
       }
     };
     if constexpr (loop == Loop::kShared) {

@@ -34,6 +34,9 @@ class PairContacts {
   const std::vector<ParticlePair>& pairs() const { return pairs_; }
   std::vector<ContactHistory>& history() { return history_; }
   const std::vector<ContactHistory>& history() const { return history_; }
+  // Each pair's force and moment, written by the several-thread (gather) step only: a one-thread
+  // step sums them into the particles at once and leaves these as they were, but zeroes a pair's
+  // when it separates. Read a pair force from the particles' sums on one thread.
   std::vector<PairContactResult>& results() { return results_; }
   const std::vector<PairContactResult>& results() const { return results_; }
   // 1 where the pair may have a nonzero result (it touched at the last force computation; after

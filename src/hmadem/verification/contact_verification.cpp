@@ -253,7 +253,8 @@ ContactVerificationResult runContactVerification(const ContactVerificationSettin
     double simulated = overlap, analytic = 0.0;
     switch (s.test) {
       case VerificationTest::Relaxation:
-        simulated = sim.pairContacts().size() ? sim.pairContacts().results()[0].force.norm() : 0.0;
+        // The pair force is the only force on particle 0 (no walls): its sum, on any thread count.
+        simulated = sim.scene().particles.force[0].norm();
         analytic = relaxationForce(film ? filmRelaxationElement(s) : c, s.overlap_m, t);
         break;
       case VerificationTest::Creep:
