@@ -7,8 +7,8 @@
 
 #include <numeric>
 
+#include "../support/scenario_scene.hpp"
 #include "hmadem/core/error.hpp"
-#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem {
 namespace {
@@ -25,10 +25,7 @@ count = 60
 diameter_min_mm = 8.0
 diameter_max_mm = 12.0
 )" + extra;
-  io::ScenarioReader reader = io::ScenarioReader::fromString(text, "clumps.toml");
-  const specimen::SceneDefinition d = specimen::readSceneDefinition(reader);
-  reader.finish();
-  return specimen::buildScene(d);
+  return testing::sceneFromScenario(text, "clumps.toml");
 }
 
 double totalMass(const Scene& s) {

@@ -7,10 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "../support/packing_measures.hpp"
+#include "../support/scenario_scene.hpp"
 #include "hmadem/core/units.hpp"
 #include "hmadem/engine/simulation.hpp"
-#include "hmadem/io/scenario_reader.hpp"
-#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem {
 
@@ -29,10 +28,7 @@ diameter_max_mm = 10.0
 normal_stiffness_N_per_m = 2.0e4
 friction = 0.5
 )";
-  io::ScenarioReader reader = io::ScenarioReader::fromString(scenario, "settle-test.toml");
-  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
-  reader.finish();
-  Simulation sim(specimen::buildScene(definition));
+  Simulation sim(testing::sceneFromScenario(scenario, "settle-test.toml"));
   const double dt = sim.scene().dt;
   sim.run(static_cast<std::uint64_t>(0.8 / dt));
   const Particles& p = sim.scene().particles;

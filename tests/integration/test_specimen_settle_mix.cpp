@@ -10,11 +10,10 @@
 #include <fstream>
 
 #include "../support/packing_measures.hpp"
+#include "../support/scenario_scene.hpp"
 #include "hmadem/engine/simulation.hpp"
-#include "hmadem/io/scenario_reader.hpp"
 #include "hmadem/mix/mix_file.hpp"
 #include "hmadem/mix/specimen.hpp"
-#include "hmadem/specimen/scenario_setup.hpp"
 
 namespace hmadem {
 
@@ -43,14 +42,11 @@ file = "superpave-19-cut-9.5.toml"
 normal_stiffness_N_per_m = 5.0e4
 friction = 0.5
 )";
-  io::ScenarioReader reader = io::ScenarioReader::fromString(scenario, "settle-mix.toml");
-  const specimen::SceneDefinition definition = specimen::readSceneDefinition(reader);
-  reader.finish();
   const mix::Mix mixFile = mix::readMixFile("superpave-19-cut-9.5.toml");
   mix::SpecimenTarget target = *mixFile.specimen;
   const mix::SpecimenParticles expected = mix::specimenParticles(mixFile.design, target);
 
-  Simulation sim(specimen::buildScene(definition));
+  Simulation sim(testing::sceneFromScenario(scenario, "settle-mix.toml"));
   const Particles& p = sim.scene().particles;
   double mass = 0.0, largest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
